@@ -35,6 +35,10 @@ std::string reach_key(std::string_view arm, std::string_view place) {
   return std::string(arm) + "|" + std::string(place);
 }
 
+// How near its start or goal a route may touch the place's own bodies: the base's half
+// diagonal (0.35 m for the robots in scenarios/robots) and a margin.
+constexpr double kEndContactRadius = 0.4;
+
 bool near_pose(const world::Pose2& a, const world::Pose2& b) {
   return std::abs(a.x - b.x) < 1e-3 && std::abs(a.y - b.y) < 1e-3 &&
          std::abs(world::wrap_angle(a.theta - b.theta)) < 1e-3;
@@ -139,13 +143,25 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
   const PlanarBounds bounds{floor.floor_min, floor.floor_max};
   Stopwatch sw;
   std::optional<Route> route;
+  // The bodies in `ignore` (the place's object or furniture) may touch the base where it starts
+  // (next to what it just reached for) and where it arrives, but not on the way: a route
+  // through the cube it drives to would push the cube away before the arm gets to it.
+  const auto at_an_end = [&](const world::Pose2& p) {
+    return std::hypot(p.x - start.x, p.y - start.y) < kEndContactRadius ||
+           std::hypot(p.x - goal.x, p.y - goal.y) < kEndContactRadius;
+  };
   // Around furniture and objects first; then around furniture only.
   for (const bool avoid_objects : {true, false}) {
-    world::IgnoreSet skip = ignore;
-    skip.add(world::BodyCategory::Mover);
-    if (!avoid_objects) skip.add(world::BodyCategory::Object);
+    world::IgnoreSet on_the_way;
+    on_the_way.add(world::BodyCategory::Mover);
+    if (!avoid_objects) on_the_way.add(world::BodyCategory::Object);
+    world::IgnoreSet at_ends = ignore;
+    at_ends.add(world::BodyCategory::Mover);
+    if (!avoid_objects) at_ends.add(world::BodyCategory::Object);
     const world::ArmJoints q = travel_configuration();
-    const BaseValidity valid = [&](const world::Pose2& p) { return robot_free(p, q, skip); };
+    const BaseValidity valid = [&](const world::Pose2& p) {
+      return robot_free(p, q, on_the_way) || (at_an_end(p) && robot_free(p, q, at_ends));
+    };
     PlanOptions options;
     options.time_budget = params_.motion_time_budget;
     options.seed = next_query_seed();

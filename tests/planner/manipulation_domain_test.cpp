@@ -123,6 +123,25 @@ TEST_F(DomainFixture, MoveToBindsABasePoseAndARouteThatPathClearChecks) {
   EXPECT_THAT(why, HasSubstr("no free base pose from which 'arm' reaches 'ball'"));
 }
 
+// A route may touch the place's own object where it starts and ends, never on the way: one
+// that drove through the cube on the way to its far side would push the cube off before the
+// arm got to it.
+TEST(RouteToAPlace, GoesAroundThePlacesObjectOnTheWay) {
+  world::SceneSpec spec = scene();
+  spec.objects[0].position = {1.0, 0.0, 0.025};  // the cube, on the straight way ahead
+  spec.events.clear();
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  sim.step(1);
+  const world::Pose2 far_side{2.0, 0.0, 0.0};
+  const auto route = ctx.plan_route(far_side, world::IgnoreSet{"cube"});
+  ASSERT_TRUE(route.has_value());
+  world::IgnoreSet movers;
+  movers.add(world::BodyCategory::Mover);
+  const auto blocker = sim.collision_scene().first_base_path_blocker(route->path, movers);
+  EXPECT_FALSE(blocker.has_value()) << "the route runs into '" << blocker->body << "'";
+}
+
 TEST_F(DomainFixture, ABallRolledOntoTheRouteBlocksItAndCanBePushedOrCarriedAside) {
   ASSERT_FALSE(achievers("in_region(cube, zone)").empty());
   std::string why;
