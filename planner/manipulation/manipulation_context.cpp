@@ -333,7 +333,12 @@ std::optional<ReachPlan> ManipulationContext::plan_release(std::size_t arm,
     }
     const double sign = object.linear()(2, k) >= 0.0 ? 1.0 : -1.0;
     const double cos_up = std::clamp(sign * tcp_T_object.linear().col(k).z(), -1.0, 1.0);
-    Eigen::Vector2d toward = centre.head<2>() - base.position();
+    // Level in the vertical plane through the arm's first (yaw) joint, the only plane a
+    // yaw-then-pitch arm can tilt its approach in; the plane through the base's centre misses
+    // it by the shoulder's offset, which IK's 0.05 rad approach tolerance does not forgive.
+    const Eigen::Vector2d shoulder =
+        sim_.robot().fk(arm_name, current, base).link_poses.front().translation().head<2>();
+    Eigen::Vector2d toward = centre.head<2>() - shoulder;
     toward = toward.norm() > 1e-6 ? toward.normalized()
                                   : Eigen::Vector2d(std::cos(base.theta), std::sin(base.theta));
     const double level = std::sqrt(1.0 - cos_up * cos_up);
