@@ -142,6 +142,56 @@ TEST(RouteToAPlace, GoesAroundThePlacesObjectOnTheWay) {
   EXPECT_FALSE(blocker.has_value()) << "the route runs into '" << blocker->body << "'";
 }
 
+// The dual-arm robot's arms sit off the base's centre line. An object held tilted (a cube that
+// fell and was picked up lying on an edge) is put down upright along a tilted approach, which a
+// yaw-then-pitch arm can only make in the vertical plane through its own shoulder.
+TEST(PlaceApproach, TheOffsetArmPutsDownACubeItHoldsTilted) {
+  const Eigen::Vector3d cube_centre{0.55, -0.35, 0.025};
+  world::SceneSpec spec;
+  spec.base_dir = std::string(PABT_SOURCE_DIR) + "/scenarios";
+  spec.robot.urdf = "robots/dual_arm.urdf";
+  const std::vector<double> travel{0.0, -1.2, 2.4, 0.3};
+  spec.robot.arm_start = {{"left", travel}, {"right", travel}};
+  // The region's floor is at the cube's half height: a release there puts the cube's centre on
+  // it (a region's place point is the centre of its floor).
+  spec.regions = {{"spot", {1.4, 0.9, 0.025}, {1.6, 1.1, 0.3}}};
+  world::ObjectSpec cube;
+  cube.name = "cube";
+  cube.shape = world::Shape::box(0.05, 0.05, 0.05);
+  cube.position = {-2.0, -2.0, 0.025};
+  spec.objects = {cube};
+  world::EventSpec bring;  // the cube appears where the arm waits, once the arm is there
+  bring.name = "bring";
+  bring.kind = world::EventSpec::Kind::TeleportObject;
+  bring.at_time = 4.0;
+  bring.target = "cube";
+  bring.position = cube_centre;
+  spec.events = {bring};
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  const auto run = [&](world::CommandId id) {
+    while (sim.command_status(id).running())
+      sim.step();
+    return sim.command_status(id).succeeded();
+  };
+
+  // The right arm down at the cube's spot with its approach 45 degrees off vertical.
+  const Eigen::Vector3d shoulder =
+      sim.robot().fk("right", travel, sim.base_pose()).link_poses.front().translation();
+  const Eigen::Vector2d out = (cube_centre - shoulder).head<2>().normalized();
+  const auto tilted = ctx.solve_ik(1, sim.base_pose(), cube_centre,
+                                   Eigen::Vector3d(out.x(), out.y(), -1.0).normalized(), travel);
+  ASSERT_TRUE(tilted.has_value());
+  ASSERT_TRUE(run(sim.follow_arm_path("right", {travel, *tilted})));
+  while (sim.time() < 4.1)
+    sim.step();
+  ASSERT_TRUE(run(sim.close_gripper("right")));
+  ASSERT_EQ(sim.held_object("right"), "cube");
+
+  EXPECT_FALSE(ctx.sample_base_poses(1, "spot", 1).empty())
+      << "no base pose lets the right arm put the tilted cube down at the spot";
+}
+
 TEST_F(DomainFixture, ABallRolledOntoTheRouteBlocksItAndCanBePushedOrCarriedAside) {
   ASSERT_FALSE(achievers("in_region(cube, zone)").empty());
   std::string why;
