@@ -32,7 +32,7 @@ events:
     move_object: {object: ball, position: [{uniform: [0.5, 0.7]}, {uniform: [-0.05, 0.05]}, 0.12], duration: {uniform: [1.3, 1.7]}}
   - name: ball_rolls_away
     when: {holding: cube}
-    delay: {uniform: [6.2, 6.8]}
+    delay: {uniform: [5.0, 5.6]}
     move_object: {object: ball, position: [0.6, -1.0, 0.12], duration: 1.5}
 
 goals:

@@ -407,6 +407,13 @@ bool CollisionScene::shape_free(const Shape& shape, const Eigen::Isometry3d& pos
 std::optional<PathBlocker> CollisionScene::first_base_path_blocker(std::span<const Pose2> path,
                                                                    const IgnoreSet& ignore,
                                                                    double resolution) const {
+  return first_base_path_blocker(path, impl_->joints, ignore, resolution);
+}
+
+std::optional<PathBlocker> CollisionScene::first_base_path_blocker(std::span<const Pose2> path,
+                                                                   const ArmJoints& q,
+                                                                   const IgnoreSet& ignore,
+                                                                   double resolution) const {
   // Self-collision cannot change along a base path (the joints stay put).
   IgnoreSet world_only = ignore;
   world_only.add(BodyCategory::Robot);
@@ -420,7 +427,7 @@ std::optional<PathBlocker> CollisionScene::first_base_path_blocker(std::span<con
         1, static_cast<int>(std::ceil(std::max(d / resolution, turn / angular_resolution))));
     for (int i = s == 0 ? 0 : 1; i <= samples; ++i) {
       const Pose2 pose = interpolate(a, b, static_cast<double>(i) / samples);
-      if (auto hit = impl_->robot_hit(pose, impl_->joints, world_only))
+      if (auto hit = impl_->robot_hit(pose, q, world_only))
         return PathBlocker{*hit, impl_->body(*hit).category, s == 0 ? 0 : s - 1, pose};
     }
   }

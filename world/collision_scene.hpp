@@ -138,6 +138,12 @@ class CollisionScene {
   std::optional<PathBlocker> first_base_path_blocker(std::span<const Pose2> path,
                                                      const IgnoreSet& ignore = {},
                                                      double resolution = 0.02) const;
+  /// The same sweep with the arms at `q` instead of where they are now: the planner asks
+  /// whether a route is clear while an arm is still out, before the arms tuck for the drive.
+  std::optional<PathBlocker> first_base_path_blocker(std::span<const Pose2> path,
+                                                     const ArmJoints& q,
+                                                     const IgnoreSet& ignore = {},
+                                                     double resolution = 0.02) const;
 
  private:
   struct Impl;

@@ -165,6 +165,11 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
     PlanOptions options;
     options.time_budget = params_.motion_time_budget;
     options.seed = next_query_seed();
+    // Twice as fine as `path_clear` sweeps the route: both check at discrete poses, and a route
+    // checked as coarsely could pass a thin contact (a gripper over a cube) between two of its
+    // checks that one of path_clear's then finds: an object "in the way" of a route planned
+    // around it.
+    options.resolution = 0.5 * params_.path_check_resolution;
     ++stats_.base_plans;
     const BasePlan plan = plan_base_path(start, goal, bounds, valid, options);
     if (plan.success) {
@@ -222,7 +227,10 @@ std::optional<world::PathBlocker> ManipulationContext::route_blocker(std::string
     ignore.add(p->entity);
   }
   if (sim_.object_exists(place)) ignore.add(place);
-  return sim_.collision_scene().first_base_path_blocker(path, ignore,
+  // With the arms as they will be on the drive (tucked), not as they are now: an arm still out
+  // from a put-down sweeps wider than the robot that drives, and "blocks" the route with a
+  // cube it would pass.
+  return sim_.collision_scene().first_base_path_blocker(path, travel_configuration(), ignore,
                                                         params_.path_check_resolution);
 }
 
@@ -288,13 +296,19 @@ std::optional<ReachPlan> ManipulationContext::plan_grasp(std::size_t arm, std::s
       support_of(sim_, obj.translation() - Eigen::Vector3d(0, 0, 0.5 * shape.height()));
   at_object.add(object);
   const world::IgnoreSet near_object{object};
-  int tried = 0;
+  // A bound per approach family, not over all candidates: a tall object lists its eight side
+  // grasps first, and a bound over all of them never got to the top-down ones (an upright
+  // cylinder that the arm can only take from above was "out of reach" from everywhere).
+  constexpr int kTriesPerFamily = 6;
+  int tried_top = 0;
+  int tried_side = 0;
   std::size_t skipped = 0;
   for (const Grasp& g : candidates) {
     if (family == GraspFamily::TopDown && g.approach != GraspApproach::TopDown) continue;
     if (family == GraspFamily::Side && g.approach != GraspApproach::Side) continue;
     if (skipped++ < skip) continue;
-    if (++tried > 6) break;
+    int& tried = g.approach == GraspApproach::TopDown ? tried_top : tried_side;
+    if (++tried > kTriesPerFamily) continue;
     const Eigen::Isometry3d tcp = obj * g.object_T_tcp;
     const Eigen::Vector3d approach = tcp.linear().col(2);
     auto q_t = solve_ik(arm, base, tcp.translation(), approach, current);
@@ -446,9 +460,20 @@ std::vector<world::Pose2> ManipulationContext::sample_base_poses(std::size_t arm
   const world::ArmJoints q = travel_configuration();
   const BaseValidity free = [&](const world::Pose2& p) { return robot_free(p, q, ignore); };
   const bool is_object = sim_.object_exists(place);
+  // An object is held through a fallback over its grasp families (Pick, then PickSide): a base
+  // pose from which both reach keeps that fallback alive when one grasp fails, so such poses
+  // are sought first, and a pose from which one family reaches is taken only when none is found.
+  bool every_family = is_object;
   const ReachIk reach = [&](const world::Pose2& base,
                             const Eigen::Vector3d&) -> std::optional<std::vector<double>> {
-    auto plan = is_object ? plan_grasp(arm, place, base) : plan_release(arm, *point, base);
+    std::optional<ReachPlan> plan;
+    if (!is_object) {
+      plan = plan_release(arm, *point, base);
+    } else if (!every_family) {
+      plan = plan_grasp(arm, place, base);
+    } else if ((plan = plan_grasp(arm, place, base, GraspFamily::TopDown))) {
+      if (!plan_grasp(arm, place, base, GraspFamily::Side)) plan.reset();
+    }
     if (!plan) return std::nullopt;
     return plan->q_target;
   };
@@ -462,7 +487,11 @@ std::vector<world::Pose2> ManipulationContext::sample_base_poses(std::size_t arm
   options.count = count;
   options.max_tries = static_cast<std::size_t>(params_.base_pose_tries);
   Stopwatch sw;
-  const auto samples = planner::sample_base_poses(*point, free, reach, rng_, options);
+  auto samples = planner::sample_base_poses(*point, free, reach, rng_, options);
+  if (every_family && samples.values.empty()) {
+    every_family = false;
+    samples = planner::sample_base_poses(*point, free, reach, rng_, options);
+  }
   stats_.planning_cpu_seconds += sw.cpu_seconds();
   std::vector<world::Pose2> out;
   for (const auto& s : samples.values)

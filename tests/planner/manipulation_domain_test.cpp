@@ -142,6 +142,49 @@ TEST(RouteToAPlace, GoesAroundThePlacesObjectOnTheWay) {
   EXPECT_FALSE(blocker.has_value()) << "the route runs into '" << blocker->body << "'";
 }
 
+// A tall object lists its side grasps first. When none of them works (the single arm cannot
+// come in level at floor height), the top-down ones must still be tried: `reachable` asks for
+// any grasp, and an upright can that only a top-down grasp takes must not be out of reach.
+TEST(GraspFamilies, AnyGraspFindsTheTopDownGraspOfATallCylinderWhenNoSideGraspWorks) {
+  world::SceneSpec spec = scene();
+  world::ObjectSpec can;
+  can.name = "can";
+  can.shape = world::Shape::cylinder(0.025, 0.08);
+  can.position = {0.55, 0.0, 0.04};
+  spec.objects = {can};
+  spec.events.clear();
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  sim.step(24);
+  const world::Pose2 base = sim.base_pose();
+  ASSERT_FALSE(ctx.plan_grasp(0, "can", base, GraspFamily::Side).has_value())
+      << "the premise: no side grasp of the can from here";
+  ASSERT_TRUE(ctx.plan_grasp(0, "can", base, GraspFamily::TopDown).has_value());
+  EXPECT_TRUE(ctx.plan_grasp(0, "can", base, GraspFamily::Any).has_value());
+  EXPECT_TRUE(ctx.reachable("arm", "can"));
+}
+
+// Holding an object is a fallback over its grasp families. MoveTo's base pose is one from which
+// both reach when there is one, so that when the first grasp fails the second can still be
+// tried from where the robot stands.
+TEST(GraspFamilies, TheBasePoseForAnObjectIsOneFromWhichBothFamiliesReach) {
+  world::SceneSpec spec = scene();
+  spec.robot.start = {-2.0, 0.0, 0.0};
+  world::ObjectSpec bottle;
+  bottle.name = "bottle";
+  bottle.shape = world::Shape::cylinder(0.025, 0.2);
+  bottle.position = {-1.0, 0.3, 0.1};
+  spec.objects = {bottle};
+  spec.events.clear();
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  sim.step(24);
+  const auto poses = ctx.sample_base_poses(0, "bottle", 1);
+  ASSERT_EQ(poses.size(), 1u);
+  EXPECT_TRUE(ctx.plan_grasp(0, "bottle", poses[0], GraspFamily::TopDown).has_value());
+  EXPECT_TRUE(ctx.plan_grasp(0, "bottle", poses[0], GraspFamily::Side).has_value());
+}
+
 // The dual-arm robot's arms sit off the base's centre line. An object held tilted (a cube that
 // fell and was picked up lying on an edge) is put down upright along a tilted approach, which a
 // yaw-then-pitch arm can only make in the vertical plane through its own shoulder.

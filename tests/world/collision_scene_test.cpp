@@ -232,6 +232,23 @@ TEST(CollisionScene, SweptBasePath_ReturnsTheFirstBlockerAlongIt) {
   EXPECT_FALSE(scene.first_base_path_blocker(sideways));
 }
 
+// The planner's path_clear asks about the drive with the arms tucked while an arm may still be
+// out; the sweep with given joints must not see the arm where it is now.
+TEST(CollisionScene, SweptBasePath_WithGivenJointsIgnoresWhereTheArmIsNow) {
+  SceneSpec s = robot_scene();  // the arm starts outstretched: the gripper is at x ≈ 0.9
+  ObjectSpec post = cube("post", {0.9, -1.0, 0.5});
+  post.shape = Shape::box(0.1, 0.1, 1.0);
+  s.objects = {post};
+  Simulation sim(s);
+  const CollisionScene& scene = sim.collision_scene();
+  const std::vector<Pose2> sideways{{0, 0, 0}, {0, -2.0, 0}};
+  const auto now = scene.first_base_path_blocker(sideways);
+  ASSERT_TRUE(now);
+  EXPECT_EQ(now->body, "post") << "the outstretched arm sweeps through the post";
+  EXPECT_FALSE(scene.first_base_path_blocker(sideways, ArmJoints{kFolded}))
+      << "the folded arm reaches 0.45 m ahead, short of the post";
+}
+
 TEST(CollisionScene, AHeldObjectMovesWithTheArmInRobotQueries) {
   SceneSpec s = robot_scene();
   s.robot.arm_start = {{"arm", {0.0, -0.3, 0.6, 0.0}}};
