@@ -131,12 +131,18 @@ std::vector<WorldAction::Step> RechargeAction::script() {
   return {[this] { return StepResult::issued(ctx_.sim().charge()); }};
 }
 
+bool WaitAction::blocked_by_a_mover_or_nothing() {
+  const auto blocker = ctx_.route_blocker(place_);
+  return !blocker || blocker->category == world::BodyCategory::Mover;
+}
+
 bt::Status WaitAction::on_start() {
   started_ = ctx_.sim().time();
-  return bt::Status::Running;
+  return blocked_by_a_mover_or_nothing() ? bt::Status::Running : bt::Status::Failure;
 }
 
 bt::Status WaitAction::on_running() {
+  if (!blocked_by_a_mover_or_nothing()) return bt::Status::Failure;
   return ctx_.sim().time() - started_ > ctx_.params().wait_timeout ? bt::Status::Failure
                                                                    : bt::Status::Running;
 }

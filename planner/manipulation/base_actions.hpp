@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include "planner/manipulation/world_action.hpp"
 
@@ -60,16 +61,20 @@ class RechargeAction final : public WorldAction {
 
 /// WaitUntilClear(place): stand still while a moving obstacle crosses the route; the PPA
 /// subtree above stops it as soon as `path_clear(place)` holds. Fails after
-/// `DomainParams::wait_timeout` seconds.
+/// `DomainParams::wait_timeout` seconds, and at once when what blocks the route now is not a
+/// mover (the cleaner has passed, but an object stands on the route): waiting cannot clear
+/// that, and the time is better spent on the subtree's other ways to clear it.
 class WaitAction final : public PlannedAction {
  public:
-  explicit WaitAction(ManipulationContext& ctx) : ctx_(ctx) {}
+  WaitAction(ManipulationContext& ctx, std::string place) : ctx_(ctx), place_(std::move(place)) {}
 
  private:
   bt::Status on_start() override;
   bt::Status on_running() override;
   void on_halted() override {}
+  bool blocked_by_a_mover_or_nothing();
   ManipulationContext& ctx_;
+  std::string place_;
   double started_ = 0.0;
 };
 

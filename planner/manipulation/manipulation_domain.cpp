@@ -328,7 +328,7 @@ ActionTemplate wait_until_clear(ManipulationContext& ctx) {
                      {lit("path_clear", {place})},
                      {},
                      5.0,
-                     make<WaitAction>(std::ref(ctx))}};
+                     make<WaitAction>(std::ref(ctx), place)}};
           },
           "Wait while a moving obstacle crosses the route."};
 }

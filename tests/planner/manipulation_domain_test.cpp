@@ -12,6 +12,7 @@
 
 #include "bt/tree.hpp"
 #include "planner/manipulation/arm_actions.hpp"
+#include "planner/manipulation/base_actions.hpp"
 #include "planner/manipulation/manipulation_domain.hpp"
 #include "planner/manipulation/world_action.hpp"
 #include "world/simulation.hpp"
@@ -21,6 +22,10 @@ namespace {
 
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
+
+std::string status_name(bt::Status s) {
+  return std::string(bt::to_string(s));
+}
 
 world::SceneSpec scene() {
   world::SceneSpec s;
@@ -259,6 +264,20 @@ TEST_F(DomainFixture, ABallRolledOntoTheRouteBlocksItAndCanBePushedOrCarriedAsid
       << "the push starts beside the ball, across the route";
 }
 
+// Waiting clears a route only of a mover. When an object stands on it, WaitUntilClear fails at
+// once instead of waiting out its timeout, so that the subtree's other ways to clear the route
+// (or a refresh of its achievers) take over without the robot standing still for 30 s.
+TEST_F(DomainFixture, WaitUntilClearFailsAtOnceWhenAnObjectBlocksTheRoute) {
+  ASSERT_FALSE(achievers("in_region(cube, zone)").empty());
+  ASSERT_FALSE(achievers("reachable(arm, zone#1)").empty());
+  sim.advance(1.0);  // the ball is rolled onto the way
+  ASSERT_EQ(ctx.route_blocker("zone#1").value_or(world::PathBlocker{}).body, "ball");
+  bt::Tree tree{[this] { return sim.time(); }};
+  tree.set_root(tree.adopt(std::make_unique<WaitAction>(ctx, "zone#1"), "WaitUntilClear(zone#1)"));
+  tree.tick();  // starts it (starts are applied after the tick's halts)
+  EXPECT_EQ(status_name(tree.tick()), "FAILURE") << "within the same instant, without waiting";
+}
+
 TEST_F(DomainFixture, RechargeNeedsTheCharger) {
   const auto alts = achievers("battery_ok");
   ASSERT_EQ(alts.size(), 1u);
@@ -343,10 +362,6 @@ ActionRun tick_until_done(bt::Tree& tree, world::Simulation& sim, double max_sec
     sim.advance(dt);
   }
   return run;
-}
-
-std::string status_name(bt::Status s) {
-  return std::string(bt::to_string(s));
 }
 
 struct MoverInTheWay : ::testing::Test {
