@@ -487,7 +487,13 @@ std::vector<world::Pose2> ManipulationContext::sample_base_poses(std::size_t arm
   options.count = count;
   options.max_tries = static_cast<std::size_t>(params_.base_pose_tries);
   Stopwatch sw;
-  auto samples = planner::sample_base_poses(*point, free, reach, rng_, options);
+  // The search for a pose from which both families reach gets a third of the tries: when it
+  // finds none in those, there is seldom one (a can too low for side grasps), and each of its
+  // tries costs two grasp tests.
+  BasePoseOptions every_family_options = options;
+  every_family_options.max_tries = std::max<std::size_t>(1, options.max_tries / 3);
+  auto samples = planner::sample_base_poses(*point, free, reach, rng_,
+                                            every_family ? every_family_options : options);
   if (every_family && samples.values.empty()) {
     every_family = false;
     samples = planner::sample_base_poses(*point, free, reach, rng_, options);
