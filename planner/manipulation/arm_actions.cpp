@@ -1,7 +1,9 @@
 #include "planner/manipulation/arm_actions.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
+#include <random>
 
 #include "planner/manipulation/arm_steps.hpp"
 #include "planner/sampling/placement_sampler.hpp"
@@ -145,37 +147,76 @@ std::vector<WorldAction::Step> PlaceAction::script() {
   return steps;
 }
 
+std::optional<Eigen::Vector3d> PutDownAction::free_spot(const world::Pose2& base) {
+  // The floor all around the robot, off its base and clear of its routes: the arm turns, and
+  // IK decides what it reaches.
+  constexpr double kReach = 0.85;
+  world::RegionSpec patch{
+      "put-down", {base.x - kReach, base.y - kReach, 0.0}, {base.x + kReach, base.y + kReach, 0.5}};
+  const world::CollisionScene& scene = ctx_.sim().collision_scene();
+  world::IgnoreSet ignore{object_};
+  ignore.add(world::BodyCategory::Robot);
+  const PlacementValidity ok = [&](const world::Shape& shape, const Eigen::Isometry3d& pose) {
+    const Eigen::Vector2d at = pose.translation().head<2>();
+    return (at - base.position()).norm() >= 0.4 &&
+           ctx_.distance_to_routes(at) >= ctx_.params().put_down_clearance &&
+           scene.shape_free(shape, pose, ignore) &&
+           ctx_.plan_release(arm_, pose.translation(), base).has_value();
+  };
+  PlacementOptions options;
+  options.support_height = 0.0;
+  options.max_tries = 200;
+  const auto samples =
+      sample_placement(ctx_.sim().object_spec(object_).shape, patch, ok, ctx_.rng(), options);
+  if (!samples.found()) return std::nullopt;
+  return samples.best().translation();
+}
+
+std::optional<Route> PutDownAction::detour_to_a_free_spot() {
+  // Base poses on rings around the robot, nearest first, each free (arms tucked), with a free
+  // spot from there and a route to it. Few tries: each costs a placement search.
+  constexpr int kTries = 12;
+  constexpr double kMinStep = 0.5, kMaxStep = 1.5;  // metres
+  const world::Pose2 here = ctx_.sim().base_pose();
+  world::IgnoreSet movers;
+  movers.add(world::BodyCategory::Mover);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < kTries; ++i) {
+    const double step = kMinStep + (kMaxStep - kMinStep) * i / (kTries - 1);
+    const double bearing = 2.0 * M_PI * unit(ctx_.rng());
+    const world::Pose2 pose{here.x + step * std::cos(bearing), here.y + step * std::sin(bearing),
+                            here.theta};
+    if (!ctx_.robot_free(pose, ctx_.travel_configuration(), movers)) continue;
+    if (!free_spot(pose)) continue;
+    if (auto route = ctx_.plan_route(pose, {})) return route;
+  }
+  return std::nullopt;
+}
+
 std::vector<WorldAction::Step> PutDownAction::script() {
   auto plan = std::make_shared<std::optional<ReachPlan>>();
+  auto detour = std::make_shared<std::optional<Route>>();
   std::vector<Step> steps{arm_steps::lift_clear(ctx_, arm_)};
-  steps.push_back(
-      plan_release_at(ctx_, arm_, plan, object_, [this]() -> std::optional<Eigen::Vector3d> {
-        // The floor all around the robot, off its base and clear of its routes: the arm
-        // turns, and IK decides what it reaches.
-        const world::Pose2 base = ctx_.sim().base_pose();
-        constexpr double kReach = 0.85;
-        world::RegionSpec patch{"put-down",
-                                {base.x - kReach, base.y - kReach, 0.0},
-                                {base.x + kReach, base.y + kReach, 0.5}};
-        const world::CollisionScene& scene = ctx_.sim().collision_scene();
-        world::IgnoreSet ignore{object_};
-        ignore.add(world::BodyCategory::Robot);
-        const std::size_t arm = arm_;
-        const PlacementValidity ok = [&](const world::Shape& shape, const Eigen::Isometry3d& pose) {
-          const Eigen::Vector2d at = pose.translation().head<2>();
-          return (at - base.position()).norm() >= 0.4 &&
-                 ctx_.distance_to_routes(at) >= ctx_.params().put_down_clearance &&
-                 scene.shape_free(shape, pose, ignore) &&
-                 ctx_.plan_release(arm, pose.translation(), base).has_value();
-        };
-        PlacementOptions options;
-        options.support_height = 0.0;
-        options.max_tries = 200;
-        const auto samples =
-            sample_placement(ctx_.sim().object_spec(object_).shape, patch, ok, ctx_.rng(), options);
-        if (!samples.found()) return std::nullopt;
-        return samples.best().translation();
-      }));
+  steps.push_back([this, detour] {
+    detour->reset();
+    if (free_spot(ctx_.sim().base_pose())) return StepResult::done();
+    *detour = detour_to_a_free_spot();
+    return detour->has_value()
+               ? StepResult::done()
+               : StepResult::fail("no free spot to put '" + object_ +
+                                  "' down within reach, here or a short drive away");
+  });
+  steps.push_back([tuck = arm_steps::tuck(ctx_, arm_), detour] {
+    return detour->has_value() ? tuck() : StepResult::done();
+  });
+  steps.push_back([this, detour] {
+    if (!detour->has_value() || (*detour)->path.size() < 2) return StepResult::done();
+    std::vector<world::Pose2> path((*detour)->path.begin() + 1, (*detour)->path.end());
+    return StepResult::issued(ctx_.sim().follow_base_path(
+        std::move(path), {ctx_.params().base_speed, ctx_.params().base_turn_rate}));
+  });
+  steps.push_back(plan_release_at(ctx_, arm_, plan, object_,
+                                  [this] { return free_spot(ctx_.sim().base_pose()); }));
   append_release(steps, ctx_, arm_, plan, object_);
   return steps;
 }

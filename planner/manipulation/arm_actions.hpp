@@ -48,7 +48,9 @@ class PlaceAction final : public WorldAction {
 };
 
 /// PutDown(arm, object): put the held object down on the floor within reach, on a free spot
-/// that keeps clear of the robot's routes (also used to move a blocking object aside).
+/// that keeps clear of the robot's routes (also used to move a blocking object aside). When
+/// there is none within reach from where the base stands (in a doorway, between walls and the
+/// way through), it first drives a short way to a base pose from which there is one.
 class PutDownAction final : public WorldAction {
  public:
   PutDownAction(ManipulationContext& ctx, std::size_t arm, std::string object)
@@ -56,6 +58,12 @@ class PutDownAction final : public WorldAction {
 
  private:
   std::vector<Step> script() override;
+  /// A free spot on the floor that the arm reaches from `base`, off the base and clear of the
+  /// robot's routes.
+  std::optional<Eigen::Vector3d> free_spot(const world::Pose2& base);
+  /// A route to a base pose near the robot from which there is a free spot; nullopt when none
+  /// of the tries finds one.
+  std::optional<Route> detour_to_a_free_spot();
   std::size_t arm_;
   std::string object_;
 };

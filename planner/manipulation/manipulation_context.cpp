@@ -143,12 +143,19 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
   const PlanarBounds bounds{floor.floor_min, floor.floor_max};
   Stopwatch sw;
   std::optional<Route> route;
-  // The bodies in `ignore` (the place's object or furniture) may touch the base where it starts
-  // (next to what it just reached for) and where it arrives, but not on the way: a route
-  // through the cube it drives to would push the cube away before the arm gets to it.
+  // The bodies in `ignore` (the place's object or furniture) may touch the base only near an
+  // end of the route that already touches them (it starts next to what it just reached for, or
+  // drives onto a place), never on the way: a route through the cube it drives to would push
+  // the cube away before the arm gets to it.
+  const world::ArmJoints q = travel_configuration();
+  world::IgnoreSet movers;
+  movers.add(world::BodyCategory::Mover);
+  const auto touches = [&](const world::Pose2& p) { return !robot_free(p, q, movers); };
+  const bool start_touches = touches(start);
+  const bool goal_touches = touches(goal);
   const auto at_an_end = [&](const world::Pose2& p) {
-    return std::hypot(p.x - start.x, p.y - start.y) < kEndContactRadius ||
-           std::hypot(p.x - goal.x, p.y - goal.y) < kEndContactRadius;
+    return (start_touches && std::hypot(p.x - start.x, p.y - start.y) < kEndContactRadius) ||
+           (goal_touches && std::hypot(p.x - goal.x, p.y - goal.y) < kEndContactRadius);
   };
   // Around furniture and objects first; then around furniture only.
   for (const bool avoid_objects : {true, false}) {
@@ -158,7 +165,6 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
     world::IgnoreSet at_ends = ignore;
     at_ends.add(world::BodyCategory::Mover);
     if (!avoid_objects) at_ends.add(world::BodyCategory::Object);
-    const world::ArmJoints q = travel_configuration();
     const BaseValidity valid = [&](const world::Pose2& p) {
       return robot_free(p, q, on_the_way) || (at_an_end(p) && robot_free(p, q, at_ends));
     };

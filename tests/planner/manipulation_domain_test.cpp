@@ -364,6 +364,34 @@ ActionRun tick_until_done(bt::Tree& tree, world::Simulation& sim, double max_sec
   return run;
 }
 
+// PutDown keeps its spot clear of the robot's routes. Where every spot within reach lies near
+// one (four routes cross where the robot stands), it drives a short way first and puts the
+// object down from there, instead of failing until its retries run out.
+TEST(PutDown, DrivesAShortWayWhenNoFreeSpotIsWithinReach) {
+  world::SceneSpec spec = scene();
+  spec.objects.resize(1);  // the cube
+  spec.events.clear();
+  spec.robot.initially_held = std::make_pair(std::string("arm"), std::string("cube"));
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  for (const double heading : {0.0, M_PI / 4, M_PI / 2, 3 * M_PI / 4}) {
+    const world::Pose2 a{-3 * std::cos(heading), -3 * std::sin(heading), heading};
+    const world::Pose2 b{3 * std::cos(heading), 3 * std::sin(heading), heading};
+    ctx.set_route("way" + std::to_string(heading), Route{b, {a, b}});
+  }
+  sim.step(24);
+  ASSERT_EQ(sim.held_object("arm"), "cube");
+  bt::Tree tree{[&sim] { return sim.time(); }};
+  auto& put_down = tree.adopt(std::make_unique<PutDownAction>(ctx, 0, "cube"), "PutDown");
+  tree.set_root(put_down);
+  const ActionRun run = tick_until_done(tree, sim, 60.0);
+  ASSERT_EQ(status_name(run.last), "SUCCESS") << put_down.failure_reason();
+  EXPECT_FALSE(sim.held_object("arm").has_value());
+  EXPECT_GE(world::planar_distance(sim.base_pose(), {0.0, 0.0, 0.0}), 0.5) << "it drove first";
+  const Eigen::Vector3d cube = sim.object_pose("cube").translation();
+  EXPECT_GE(ctx.distance_to_routes(cube.head<2>()), DomainParams{}.put_down_clearance - 0.05);
+}
+
 struct MoverInTheWay : ::testing::Test {
   std::unique_ptr<world::Simulation> sim;
   std::unique_ptr<ManipulationContext> ctx;
