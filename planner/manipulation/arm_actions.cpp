@@ -6,6 +6,7 @@
 #include <random>
 
 #include "planner/manipulation/arm_steps.hpp"
+#include "planner/manipulation/base_actions.hpp"
 #include "planner/sampling/placement_sampler.hpp"
 #include "world/names.hpp"
 
@@ -210,10 +211,7 @@ std::vector<WorldAction::Step> PutDownAction::script() {
     return detour->has_value() ? tuck() : StepResult::done();
   });
   steps.push_back([this, detour] {
-    if (!detour->has_value() || (*detour)->path.size() < 2) return StepResult::done();
-    std::vector<world::Pose2> path((*detour)->path.begin() + 1, (*detour)->path.end());
-    return StepResult::issued(ctx_.sim().follow_base_path(
-        std::move(path), {ctx_.params().base_speed, ctx_.params().base_turn_rate}));
+    return detour->has_value() ? drive(ctx_, (*detour)->path) : StepResult::done();
   });
   steps.push_back(plan_release_at(ctx_, arm_, plan, object_,
                                   [this] { return free_spot(ctx_.sim().base_pose()); }));

@@ -40,13 +40,6 @@ void append_tuck(std::vector<WorldAction::Step>& steps, ManipulationContext& ctx
   }
 }
 
-// Drives along `path` (which starts at the current pose).
-StepResult drive(ManipulationContext& ctx, std::vector<world::Pose2> path) {
-  if (path.size() >= 2) path.erase(path.begin());
-  if (path.empty()) return StepResult::done();
-  return StepResult::issued(ctx.sim().follow_base_path(std::move(path), limits(ctx)));
-}
-
 // The place's object, which the base may touch on arrival.
 world::IgnoreSet ignore_target(ManipulationContext& ctx, const std::string& place) {
   world::IgnoreSet ignore;
@@ -58,6 +51,12 @@ world::IgnoreSet ignore_target(ManipulationContext& ctx, const std::string& plac
 }
 
 }  // namespace
+
+WorldAction::StepResult drive(ManipulationContext& ctx, std::vector<world::Pose2> path) {
+  if (path.size() >= 2) path.erase(path.begin());
+  if (path.empty()) return StepResult::done();
+  return StepResult::issued(ctx.sim().follow_base_path(std::move(path), limits(ctx)));
+}
 
 bool MoveToAction::resample() {
   return ctx_.bind_route(arm_, place_);

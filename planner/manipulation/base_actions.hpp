@@ -2,10 +2,16 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "planner/manipulation/world_action.hpp"
 
 namespace pabt::planner::manipulation {
+
+/// A step that drives the base along `path` (which starts at the current pose) at the domain's
+/// base speed and turn rate; done at once for an empty path. Shared by the base actions and
+/// PutDown's short drive to a free spot.
+WorldAction::StepResult drive(ManipulationContext& ctx, std::vector<world::Pose2> path);
 
 /// MoveTo(arm, place): drive to the base pose bound for reaching `place` with `arm`, along the
 /// route bound with it. The route is resumed from the nearest point when the robot is near it
