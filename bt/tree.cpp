@@ -231,6 +231,21 @@ bool Tree::move_before(Node& n, Node& anchor) {
   return true;
 }
 
+bool Tree::wrap(Node& n, ControlNode& wrapper, std::size_t index) {
+  require_not_ticking("wrap");
+  ControlNode* parent = n.parent();
+  if (parent == nullptr || wrapper.parent() != nullptr || &wrapper == root_ ||
+      wrapper.child_count() >= wrapper.max_children()) {
+    return false;
+  }
+  const std::size_t at = parent->index_of(n);
+  parent->remove_child(at);
+  parent->insert_child(at, wrapper);
+  wrapper.insert_child(std::min(index, wrapper.child_count()), n);
+  static_cast<Node&>(wrapper).status_ = n.status();
+  return true;
+}
+
 void Tree::erase(Node& n) {
   require_not_ticking("erase");
   if (n.parent() != nullptr || &n == root_) throw std::logic_error("bt: erase of an attached node");

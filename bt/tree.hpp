@@ -146,6 +146,11 @@ class Tree {
   /// when `anchor` is the root, is inside `n`, or its parent is full (a decorator). Nothing is
   /// halted.
   bool move_before(Node& n, Node& anchor);
+  /// Puts the detached control node `wrapper` where `n` is, and `n` into `wrapper` at
+  /// `index` among the children it already has. Nothing is halted: `wrapper` takes `n`'s
+  /// status, so that a later halt still reaches whatever runs inside `n`. Returns false when
+  /// `n` is the root, `wrapper` is attached, or `wrapper` is full.
+  bool wrap(Node& n, ControlNode& wrapper, std::size_t index);
   /// Destroys a detached node and its subtree; their ids become unknown.
   void erase(Node& n);
 

@@ -35,10 +35,19 @@ std::optional<ConflictReport> leftmost_conflict_in(const bt::ControlNode& parent
                                                    const bt::Node& branch,
                                                    const std::vector<ActionEffects>& effects,
                                                    const LiteralIndex& literals) {
-  for (const bt::Node* left : parent.children()) {
-    if (left == &branch) break;
+  const auto siblings = parent.children();
+  const auto end = std::find(siblings.begin(), siblings.end(), &branch);
+  for (auto left_it = siblings.begin(); left_it != end; ++left_it) {
+    const bt::Node* left = *left_it;
     const Literal* needed = literals.achieved_by(*left);
     if (needed == nullptr) continue;
+    if (const Literal* served = literals.served_by(*left)) {
+      const bool served_before_branch = std::any_of(left_it + 1, end, [&](const bt::Node* s) {
+        const Literal* l = literals.achieved_by(*s);
+        return l != nullptr && *l == *served;
+      });
+      if (served_before_branch) continue;
+    }
     if (const ActionEffects* e = deleter_of(*needed, effects)) {
       return ConflictReport{e->action, needed->to_string(), left->id()};
     }
@@ -53,11 +62,25 @@ void LiteralIndex::add(const LiteralCondition& condition) {
   by_id_[condition.id()] = &condition.literal();
 }
 
+void LiteralIndex::add_guard(const bt::Node& guard) {
+  if (guards_.size() <= guard.id()) guards_.resize(guard.id() + 1, false);
+  guards_[guard.id()] = true;
+}
+
+bool LiteralIndex::is_guard(const bt::Node& node) const {
+  return node.id() < guards_.size() && guards_[node.id()] && node.children().size() == 2;
+}
+
+const Literal* LiteralIndex::served_by(const bt::Node& node) const {
+  return is_guard(node) ? achieved_by(*node.children()[0]) : nullptr;
+}
+
 const Literal* LiteralIndex::achieved_by(const bt::Node& node) const {
   if (node.kind() == bt::NodeKind::PpaFallback) {
     const auto kids = node.children();
     return kids.empty() ? nullptr : achieved_by(*kids.front());
   }
+  if (is_guard(node)) return achieved_by(*node.children()[1]);
   if (node.kind() != bt::NodeKind::Condition || node.id() >= by_id_.size()) return nullptr;
   return by_id_[node.id()];
 }
@@ -75,7 +98,8 @@ std::optional<ConflictReport> find_conflict(const bt::Node& unit,
 
 bool increase_priority(bt::Tree& tree, bt::Node& subtree, const std::vector<ActionEffects>& effects,
                        const LiteralIndex& literals, std::size_t protected_root_children,
-                       int max_moves, std::vector<PriorityMove>& moves) {
+                       int max_moves, std::vector<PriorityMove>& moves,
+                       const GuardMaker& make_guard) {
   bt::Node* unit = &subtree;
   auto record = [&](PriorityMove::Kind kind) {
     moves.push_back({kind, unit->id(), unit->parent()->id(), unit->parent()->index_of(*unit)});
@@ -106,6 +130,10 @@ bool increase_priority(bt::Tree& tree, bt::Node& subtree, const std::vector<Acti
     const bt::Node* blocker = tree.find(conflict->blocked_by);
     if (is_sequence(parent) && blocker != nullptr && blocker->parent() == carrier->parent()) {
       tree.move_before(*unit, *carrier);  // hoisted to the level of the condition
+      if (const Literal* served = literals.achieved_by(*carrier); served != nullptr) {
+        bt::ControlNode& guard = make_guard(*served);  // needed only until `served` holds
+        if (tree.wrap(*unit, guard, guard.child_count())) unit = &guard;
+      }
       record(PriorityMove::Kind::Up);
     } else {
       unit = carrier;  // Q carries the unit up

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,17 +25,32 @@ struct ActionEffects {
 class LiteralIndex {
  public:
   void add(const LiteralCondition& condition);
+  /// Marks `guard`, a `Fallback(served, subtree)` whose first child is a planner condition:
+  /// `subtree` is needed only while `served` does not hold (a goal `unless` a literal; a
+  /// precondition hoisted out of the PPA subtree of `served`).
+  void add_guard(const bt::Node& guard);
   /// The literal a subtree stands for when it sits in a Sequence: a planner condition's own
-  /// literal, a PPA subtree's condition's literal. Null for anything else.
+  /// literal, a PPA subtree's condition's literal, a guard's subtree's literal. Null for
+  /// anything else.
   const Literal* achieved_by(const bt::Node& node) const;
+  /// For a guard, the literal whose truth makes its subtree unnecessary; null otherwise.
+  const Literal* served_by(const bt::Node& node) const;
 
  private:
+  bool is_guard(const bt::Node& node) const;
   std::vector<const Literal*> by_id_;
+  std::vector<bool> guards_;
 };
+
+/// Builds a guard for a subtree hoisted out of the PPA subtree of `served`: a detached
+/// `Fallback(served, …)` holding only its condition, marked in the planner's `LiteralIndex`.
+using GuardMaker = std::function<bt::ControlNode&(const Literal& served)>;
 
 /// PA-BT's `Conflict`: the first condition that is ticked before `unit` (a left sibling in an
 /// enclosing Sequence, at any level up to the root), that the sequence still needs, and that
-/// one of the `effects` makes false. An action never conflicts with what it adds itself.
+/// one of the `effects` makes false. An action never conflicts with what it adds itself. A
+/// guard's subtree is not needed by what comes after a sibling that achieves the guard's
+/// literal: by the time that is ticked, the literal holds.
 std::optional<ConflictReport> find_conflict(const bt::Node& unit,
                                             const std::vector<ActionEffects>& effects,
                                             const LiteralIndex& literals);
@@ -60,11 +76,19 @@ std::optional<ConflictReport> find_conflict(const bt::Node& unit,
 /// two conditions that no state satisfies together, `hand_empty` and `holding(cube)`, into one
 /// Sequence, and the robot would put the cube down and pick it up again for ever.
 ///
+/// A unit hoisted out of the PPA subtree of a literal `L` is needed only for `L`, so it is
+/// hoisted inside a guard, `Fallback(L, unit)` (made by `make_guard`), which then moves as the
+/// unit. Bare, it would stay a requirement of the whole Sequence after `L` holds: a
+/// `reachable(arm, bin#8)` hoisted to the root, ahead of the goal whose cube it let the robot
+/// move aside, kept the robot at the bin for good, and every later goal's MoveTo conflicted
+/// with it.
+///
 /// The first `protected_root_children` children of the root (the safety subtrees) are never
 /// passed: nothing is placed ahead of them. Returns false when the conflict could not be
 /// resolved within `max_moves` steps or without passing them.
 bool increase_priority(bt::Tree& tree, bt::Node& subtree, const std::vector<ActionEffects>& effects,
                        const LiteralIndex& literals, std::size_t protected_root_children,
-                       int max_moves, std::vector<PriorityMove>& moves);
+                       int max_moves, std::vector<PriorityMove>& moves,
+                       const GuardMaker& make_guard);
 
 }  // namespace pabt::planner

@@ -105,14 +105,22 @@ bt::Node& PabtPlanner::add_goal(const Literal& goal, const std::optional<Literal
   if (root == nullptr) throw std::logic_error("PabtPlanner::add_goal before initialize");
   bt::Node* node = &make_condition(goal);
   if (unless) {
-    auto& guard = make_condition(*unless);
-    guards_.insert(guard.id());
-    node = &tree_.create<bt::Fallback>("unless " + unless->to_string(), {&guard, node});
-    tree_nodes_ += 2;
+    bt::ControlNode& guard = make_guard(*unless);
+    guard.add_child(*node);
+    node = &guard;
   }
   root->add_child(*node);
   ++tree_nodes_;
   return *node;
+}
+
+bt::ControlNode& PabtPlanner::make_guard(const Literal& served) {
+  auto& condition = make_condition(served);
+  guards_.insert(condition.id());  // a guard's condition is never expanded
+  auto& guard = tree_.create<bt::Fallback>("unless " + served.to_string(), {&condition});
+  literals_.add_guard(guard);
+  tree_nodes_ += 2;
+  return guard;
 }
 
 std::size_t PabtPlanner::ppa_depth(const bt::Node& n) const {
@@ -182,8 +190,9 @@ void PabtPlanner::add_alternatives(bt::PpaFallback& ppa, std::vector<ActionInsta
   if (auto conflict = find_conflict(ppa, effects, literals_)) {
     report.conflict = *conflict;
     ++stats_.conflicts;
-    report.conflict_resolved = increase_priority(tree_, ppa, effects, literals_, safety_count_,
-                                                 limits_.max_priority_moves, report.moves);
+    report.conflict_resolved = increase_priority(
+        tree_, ppa, effects, literals_, safety_count_, limits_.max_priority_moves, report.moves,
+        [this](const Literal& served) -> bt::ControlNode& { return make_guard(served); });
     stats_.priority_moves += report.moves.size();
   }
   report.path = path_to(ppa);

@@ -94,6 +94,9 @@ class PabtPlanner {
   };
 
   std::vector<Candidate> failed_candidates() const;
+  /// A detached `Fallback(served, …)` holding only its condition (never expanded), marked as
+  /// a guard for conflict checks: the subtree added to it is needed only while `served` fails.
+  bt::ControlNode& make_guard(const Literal& served);
   std::size_t ppa_depth(const bt::Node& n) const;
   ExpansionReport expand(LiteralCondition& condition, std::size_t depth,
                          std::vector<ActionInstance> instances, bool duplicate,

@@ -121,6 +121,32 @@ TEST_F(EditFixture, MovingARunningSubtreeKeepsItRunning) {
   EXPECT_EQ(act.ticks_running, 1);
 }
 
+TEST_F(EditFixture, WrappingARunningSubtreeKeepsItRunningAndHaltable) {
+  // The planner's guard: a hoisted subtree goes into `Fallback(served, subtree)`.
+  auto& act = ScriptedAction::add(tree, "act", log, owner);
+  auto& sub = tree.create<Sequence>("sub", {act.node});
+  auto& root = tree.create<Sequence>("root", {&facts.add(tree, "c"), &sub});
+  tree.set_root(root);
+  facts["c"] = true;
+  tree.tick();
+  ASSERT_EQ(act.node->status(), Status::Running);
+
+  auto& guard = tree.create<Fallback>("unless served", {&facts.add(tree, "served")});
+  ASSERT_TRUE(tree.wrap(sub, guard, 1));
+  EXPECT_THAT(child_names(root), ElementsAre("c", "unless served"));
+  EXPECT_THAT(child_names(guard), ElementsAre("served", "sub"));
+  EXPECT_EQ(guard.status(), Status::Running) << "takes the wrapped subtree's status";
+  EXPECT_FALSE(tree.wrap(sub, guard, 1)) << "the wrapper is attached now";
+  EXPECT_FALSE(tree.wrap(root, tree.create<Fallback>("x"), 0)) << "the root has no slot";
+
+  tree.tick();  // `served` fails: the subtree is resumed, not restarted
+  EXPECT_THAT(log, ElementsAre("started act"));
+  EXPECT_EQ(act.ticks_running, 1);
+  facts["c"] = false;  // the root stops before the guard: the halt reaches the action
+  tree.tick();
+  EXPECT_THAT(log, ElementsAre("started act", "halted act"));
+}
+
 TEST_F(EditFixture, MemoryNodeResumesTheSameChildAcrossEdits) {
   auto& a1 = ScriptedAction::add(tree, "a1", log, owner);
   auto& a2 = ScriptedAction::add(tree, "a2", log, owner);

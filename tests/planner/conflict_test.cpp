@@ -89,6 +89,68 @@ TEST_F(CubeAndSphere, ConflictFreeDomainNeedsNoMoves) {
   EXPECT_EQ(planner.stats().conflicts, 0u);
 }
 
+// The rearrangement case (50 cubes, seed 3): cube `a`, already in the bin, blocks the way to
+// the bin, so the way to place `b` is cleared by picking `a` (which undoes `in(a, bin)`, a goal
+// to the left) and setting it aside within the bin. The hoisted `near(bin)` is needed only for
+// `in(b, bin)`: once that holds, going to `c` must not conflict with it. Bare at the root, it
+// made the MoveTo(c) subtree climb ahead of it, and the robot drove between `c` and the bin.
+std::vector<testing::GroundAction> binned_blocker_actions() {
+  return {
+      {"MoveTo(bin)", "MoveTo", {L("path_clear(bin)")}, {L("near(bin)")}, {L("near(*)")}},
+      {"MoveTo(bin2)", "MoveTo", {}, {L("near(bin2)")}, {L("near(*)")}},
+      {"MoveTo(a)", "MoveTo", {}, {L("near(a)")}, {L("near(*)")}},
+      {"MoveTo(b)", "MoveTo", {}, {L("near(b)")}, {L("near(*)")}},
+      {"MoveTo(c)", "MoveTo", {}, {L("near(c)")}, {L("near(*)")}},
+      {"Pick(a)", "Pick", {L("near(a)")}, {L("holding(a)")}, {L("in(a, bin)")}},
+      {"Pick(b)", "Pick", {L("near(b)")}, {L("holding(b)")}, {}},
+      {"Pick(c)", "Pick", {L("near(c)")}, {L("holding(c)")}, {}},
+      {"MoveAside(a)",
+       "MoveAside",
+       {L("holding(a)")},
+       {L("path_clear(bin)"), L("in(a, bin)")},
+       {L("holding(a)")},
+       1.0,
+       0,
+       {"path_clear"}},
+      {"Place(b, bin)",
+       "Place",
+       {L("holding(b)"), L("near(bin)")},
+       {L("in(b, bin)")},
+       {L("holding(b)")}},
+      {"Place(c, bin2)",
+       "Place",
+       {L("holding(c)"), L("near(bin2)")},
+       {L("in(c, bin2)")},
+       {L("holding(c)")}},
+  };
+}
+
+TEST(Conflict, AHoistedPreconditionIsNeededOnlyUntilTheGoalItServesHolds) {
+  testing::StripsWorld world;
+  world.facts = {L("in(a, bin)")};
+  const Domain domain = testing::make_strips_domain(world, binned_blocker_actions());
+  bt::Tree tree{[] { return 0.0; }};
+  PabtPlanner planner(tree, domain);
+  planner.initialize({L("in(a, bin)"), L("in(b, bin)"), L("in(c, bin2)")});
+  const auto outcome = testing::run_until_done(tree, planner);
+  ASSERT_TRUE(outcome.success) << (outcome.unachievable ? outcome.unachievable->reason
+                                                        : "no success in 200 ticks");
+  EXPECT_THAT(world.done(),
+              ElementsAre("MoveTo(b)", "Pick(b)", "MoveTo(a)", "Pick(a)", "MoveAside(a)",
+                          "MoveTo(bin)", "Place(b, bin)", "MoveTo(c)", "Pick(c)", "MoveTo(bin2)",
+                          "Place(c, bin2)"));
+  // One conflict (Pick(a) undoes in(a, bin)); going to c conflicts with nothing.
+  EXPECT_EQ(planner.stats().conflicts, 1u);
+  // The hoisted subtree sits at the root, ahead of in(a, bin), inside its guard.
+  const auto& root = *tree.root();
+  ASSERT_GE(root.children().size(), 4u);
+  const bt::Node& guard = *root.children()[0];
+  EXPECT_EQ(guard.name(), "unless in(b, bin)");
+  EXPECT_EQ(planner.literals().served_by(guard)->to_string(), "in(b, bin)");
+  EXPECT_EQ(planner.literals().achieved_by(guard)->to_string(), "near(bin)");
+  EXPECT_EQ(root.children()[1]->name(), "in(a, bin)");
+}
+
 TEST(Conflict, FindsADeletedConditionToTheLeftAtAnyLevel) {
   testing::StripsWorld world;
   const Domain domain = testing::make_strips_domain(
