@@ -105,9 +105,15 @@ bt::Node& PabtPlanner::add_goal(const Literal& goal, const std::optional<Literal
   if (root == nullptr) throw std::logic_error("PabtPlanner::add_goal before initialize");
   bt::Node* node = &make_condition(goal);
   if (unless) {
-    bt::ControlNode& guard = make_guard(*unless);
-    guard.add_child(*node);
-    node = &guard;
+    // Unlike a hoisted precondition's guard, this one is not marked in `literals_`: conflict
+    // checks do not see such goals (as before guards existed). Marking it would make them
+    // protect the goal, a change of its own: in warehouse seed 28 the robot then hoists
+    // "clear the way to the bin" ahead of the goal of the cube in the way, and drives back
+    // and forth between the bin and the parcel it had put down.
+    auto& condition = make_condition(*unless);
+    guards_.insert(condition.id());
+    node = &tree_.create<bt::Fallback>("unless " + unless->to_string(), {&condition, node});
+    tree_nodes_ += 2;
   }
   root->add_child(*node);
   ++tree_nodes_;
