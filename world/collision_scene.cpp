@@ -140,6 +140,9 @@ struct CollisionScene::Impl {
   const RobotModel& robot;
   fcl::DynamicAABBTreeCollisionManagerd tree;
   std::map<std::string, std::unique_ptr<Body>, std::less<>> bodies;
+  // The held bodies, in the order of `bodies` (by name): every robot query goes over them,
+  // and walking all of `bodies` for them made each query linear in the number of objects.
+  std::vector<Body*> held;
   mutable std::vector<RobotPart> robot_parts;  // placed at `posed_*`
   std::vector<std::uint8_t> allowed;           // links × links: 1 = self-collision not checked
   Pose2 base;
@@ -200,17 +203,23 @@ struct CollisionScene::Impl {
     robot.fk_all(b, q, link_poses);
     for (RobotPart& p : robot_parts)
       p.part.place(link_poses[p.link]);
-    for (const auto& [name, body] : bodies)
-      if (body->attached_arm >= 0) {
-        const Eigen::Isometry3d pose =
-            link_poses[robot.arm(body->attached_arm).tcp_link] * body->tcp_to_object;
-        for (Part& part : body->carried)
-          part.place(pose);
-      }
+    for (Body* body : held) {
+      const Eigen::Isometry3d pose =
+          link_poses[robot.arm(body->attached_arm).tcp_link] * body->tcp_to_object;
+      for (Part& part : body->carried)
+        part.place(pose);
+    }
     posed_base = b;
     posed_joints = q;
   }
   void invalidate_posed() { posed_base = Pose2{1e300, 0, 0}; }
+  void forget_held(const Body& body) { std::erase(held, &body); }
+  void note_held(Body& body) {
+    forget_held(body);
+    const auto at =
+        std::find_if(held.begin(), held.end(), [&](const Body* b) { return b->name > body.name; });
+    held.insert(at, &body);
+  }
 
   Body& body(std::string_view name) const {
     const auto it = bodies.find(name);
@@ -234,10 +243,10 @@ struct CollisionScene::Impl {
       if (ignore.ignores_name(p.name)) continue;
       if (const Body* hit = world_hit(*p.part.object, ignore, nullptr, true)) return hit->name;
     }
-    for (const auto& [name, body] : bodies) {
-      if (body->attached_arm < 0 || ignore.ignores(name, body->category)) continue;
+    for (const Body* body : held) {
+      if (ignore.ignores(body->name, body->category)) continue;
       for (const Part& part : body->carried)
-        if (const Body* hit = world_hit(*part.object, ignore, body.get(), true)) return hit->name;
+        if (const Body* hit = world_hit(*part.object, ignore, body, true)) return hit->name;
     }
     if (ignore.ignores(BodyCategory::Robot)) return std::nullopt;
     for (std::size_t i = 0; i < robot_parts.size(); ++i)
@@ -250,8 +259,8 @@ struct CollisionScene::Impl {
         if (narrow_collide(*a.part.object, *c.part.object)) return c.name;
       }
     // A held object against the robot itself, apart from the arm that holds it.
-    for (const auto& [name, body] : bodies) {
-      if (body->attached_arm < 0 || ignore.ignores(name, body->category)) continue;
+    for (const Body* body : held) {
+      if (ignore.ignores(body->name, body->category)) continue;
       for (const RobotPart& p : robot_parts) {
         if (robot.link(p.link).arm == body->attached_arm || ignore.ignores_name(p.name)) continue;
         for (const Part& part : body->carried)
@@ -313,6 +322,7 @@ void CollisionScene::remove_body(std::string_view name) {
   Body& body = impl_->body(name);
   for (Part& p : body.parts)
     impl_->tree.unregisterObject(p.object.get());
+  impl_->forget_held(body);
   impl_->bodies.erase(impl_->bodies.find(name));
 }
 
@@ -343,6 +353,7 @@ void CollisionScene::attach(std::string_view name, std::size_t arm,
                             const Eigen::Isometry3d& tcp_to_object) {
   Body& body = impl_->body(name);
   body.attached_arm = static_cast<int>(arm);
+  impl_->note_held(body);
   body.tcp_to_object = tcp_to_object;
   body.carried.clear();
   // The stand-ins share the world parts' geometry; `place_robot` puts them at the TCP.
@@ -354,12 +365,13 @@ void CollisionScene::attach(std::string_view name, std::size_t arm,
 void CollisionScene::detach(std::string_view name) {
   Body& body = impl_->body(name);
   body.attached_arm = -1;
+  impl_->forget_held(body);
   body.carried.clear();
 }
 
 std::optional<std::string> CollisionScene::attached(std::size_t arm) const {
-  for (const auto& [name, body] : impl_->bodies)
-    if (body->attached_arm == static_cast<int>(arm)) return name;
+  for (const Body* body : impl_->held)
+    if (body->attached_arm == static_cast<int>(arm)) return body->name;
   return std::nullopt;
 }
 
