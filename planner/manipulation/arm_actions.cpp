@@ -207,9 +207,14 @@ std::vector<WorldAction::Step> PutDownAction::script() {
                : StepResult::fail("no free spot to put '" + object_ +
                                   "' down within reach, here or a short drive away");
   });
-  steps.push_back([tuck = arm_steps::tuck(ctx_, arm_), detour] {
-    return detour->has_value() ? tuck() : StepResult::done();
-  });
+  // The drive's route was planned with every arm tucked: tuck them all, not only this one.
+  std::vector<Step> tucks;
+  append_tuck(tucks, ctx_);
+  for (Step& tuck : tucks) {
+    steps.push_back([tuck = std::move(tuck), detour] {
+      return detour->has_value() ? tuck() : StepResult::done();
+    });
+  }
   steps.push_back([this, detour] {
     return detour->has_value() ? drive(ctx_, (*detour)->path) : StepResult::done();
   });

@@ -24,9 +24,21 @@ bool at_travel(ManipulationContext& ctx, std::size_t arm) {
   return true;
 }
 
-// Every working arm back to its travel configuration before the base moves. Arms that are out
-// go first: an action halted at its grasp leaves that gripper on the floor, and while it is
-// there a motion of another arm, checked against the whole robot, cannot be planned.
+// The place's object, which the base may touch on arrival.
+world::IgnoreSet ignore_target(ManipulationContext& ctx, const std::string& place) {
+  world::IgnoreSet ignore;
+  if (ctx.sim().object_exists(place)) ignore.add(place);
+  if (const Place* p = ctx.places().find(place); p != nullptr && !p->entity.empty()) {
+    ignore.add(p->entity);
+  }
+  return ignore;
+}
+
+}  // namespace
+
+// Arms that are out go first: an action halted at its grasp leaves that gripper on the floor,
+// and while it is there a motion of another arm, checked against the whole robot, cannot be
+// planned.
 void append_tuck(std::vector<WorldAction::Step>& steps, ManipulationContext& ctx) {
   std::vector<std::size_t> arms;
   for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
@@ -39,18 +51,6 @@ void append_tuck(std::vector<WorldAction::Step>& steps, ManipulationContext& ctx
     steps.push_back(arm_steps::tuck(ctx, a));
   }
 }
-
-// The place's object, which the base may touch on arrival.
-world::IgnoreSet ignore_target(ManipulationContext& ctx, const std::string& place) {
-  world::IgnoreSet ignore;
-  if (ctx.sim().object_exists(place)) ignore.add(place);
-  if (const Place* p = ctx.places().find(place); p != nullptr && !p->entity.empty()) {
-    ignore.add(p->entity);
-  }
-  return ignore;
-}
-
-}  // namespace
 
 WorldAction::StepResult drive(ManipulationContext& ctx, std::vector<world::Pose2> path) {
   if (path.size() >= 2) path.erase(path.begin());

@@ -13,6 +13,11 @@ namespace pabt::planner::manipulation {
 /// PutDown's short drive to a free spot.
 WorldAction::StepResult drive(ManipulationContext& ctx, std::vector<world::Pose2> path);
 
+/// Appends the steps that bring every working arm to its travel configuration (lifting it
+/// clear of what it touches first), as the base's routes are planned with the arms tucked.
+/// Shared by the base actions and PutDown's short drive.
+void append_tuck(std::vector<WorldAction::Step>& steps, ManipulationContext& ctx);
+
 /// MoveTo(arm, place): drive to the base pose bound for reaching `place` with `arm`, along the
 /// route bound with it. The route is resumed from the nearest point when the robot is near it
 /// (after a preemption), and re-planned only when the robot has wandered off it. When the

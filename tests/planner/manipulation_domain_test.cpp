@@ -392,6 +392,54 @@ TEST(PutDown, DrivesAShortWayWhenNoFreeSpotIsWithinReach) {
   EXPECT_GE(ctx.distance_to_routes(cube.head<2>()), DomainParams{}.put_down_clearance - 0.05);
 }
 
+// The short drive's route is planned with every arm tucked, so the dual-arm robot tucks the
+// arm that is still out (left there by an action halted mid-reach) too, not only the one that
+// holds the object.
+TEST(PutDown, TucksEveryArmBeforeItsShortDrive) {
+  world::SceneSpec spec;
+  spec.base_dir = std::string(PABT_SOURCE_DIR) + "/scenarios";
+  spec.robot.urdf = "robots/dual_arm.urdf";
+  const std::vector<double> travel{0.0, -1.2, 2.4, 0.3};
+  const std::vector<double> reaching_out{0.4, -0.4, 0.9, 0.2};
+  spec.robot.arm_start = {{"left", travel}, {"right", travel}};
+  world::ObjectSpec cube;
+  cube.name = "cube";
+  cube.shape = world::Shape::box(0.05, 0.05, 0.05);
+  cube.position = {-2.0, -2.0, 0.025};
+  spec.objects = {cube};
+  spec.robot.initially_held = std::make_pair(std::string("right"), std::string("cube"));
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  for (const double heading : {0.0, M_PI / 4, M_PI / 2, 3 * M_PI / 4}) {
+    const world::Pose2 a{-3 * std::cos(heading), -3 * std::sin(heading), heading};
+    const world::Pose2 b{3 * std::cos(heading), 3 * std::sin(heading), heading};
+    ctx.set_route("way" + std::to_string(heading), Route{b, {a, b}});
+  }
+  // The left arm reaches out (travel is how the arms start).
+  const world::CommandId reach = sim.follow_arm_path("left", {reaching_out}, 1.0);
+  while (sim.command_status(reach).running())
+    sim.step();
+  ASSERT_TRUE(sim.command_status(reach).succeeded());
+  ASSERT_EQ(sim.held_object("right"), "cube");
+  bt::Tree tree{[&sim] { return sim.time(); }};
+  auto& put_down = tree.adopt(std::make_unique<PutDownAction>(ctx, 1, "cube"), "PutDown");
+  tree.set_root(put_down);
+  // Where the left arm is when the base starts to move.
+  std::optional<std::vector<double>> left_when_driving;
+  bt::Status last = bt::Status::Idle;
+  while (sim.time() < 60.0 && last != bt::Status::Success && last != bt::Status::Failure) {
+    last = tree.tick();
+    sim.advance(0.05);
+    if (!left_when_driving && world::planar_distance(sim.base_pose(), {0.0, 0.0, 0.0}) > 0.02)
+      left_when_driving = sim.joint_positions("left");
+  }
+  ASSERT_EQ(status_name(last), "SUCCESS") << put_down.failure_reason();
+  EXPECT_GE(world::planar_distance(sim.base_pose(), {0.0, 0.0, 0.0}), 0.5) << "it drove first";
+  ASSERT_TRUE(left_when_driving.has_value());
+  for (std::size_t i = 0; i < travel.size(); ++i)
+    EXPECT_NEAR((*left_when_driving)[i], ctx.travel_joints()[0][i], 1e-3) << "left joint " << i;
+}
+
 struct MoverInTheWay : ::testing::Test {
   std::unique_ptr<world::Simulation> sim;
   std::unique_ptr<ManipulationContext> ctx;
