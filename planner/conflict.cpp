@@ -36,16 +36,17 @@ std::optional<ConflictReport> leftmost_conflict_in(const bt::ControlNode& parent
                                                    const std::vector<ActionEffects>& effects,
                                                    const LiteralIndex& literals) {
   const auto siblings = parent.children();
-  const auto end = std::find(siblings.begin(), siblings.end(), &branch);
-  for (auto left_it = siblings.begin(); left_it != end; ++left_it) {
+  for (auto left_it = siblings.begin(); left_it != siblings.end() && *left_it != &branch;
+       ++left_it) {
     const bt::Node* left = *left_it;
     const Literal* needed = literals.achieved_by(*left);
     if (needed == nullptr) continue;
     if (const Literal* served = literals.served_by(*left)) {
-      const bool served_before_branch = std::any_of(left_it + 1, end, [&](const bt::Node* s) {
-        const Literal* l = literals.achieved_by(*s);
-        return l != nullptr && *l == *served;
-      });
+      bool served_before_branch = false;
+      for (auto s = left_it + 1; s != siblings.end() && *s != &branch; ++s) {
+        const Literal* l = literals.achieved_by(**s);
+        if (l != nullptr && *l == *served) served_before_branch = true;
+      }
       if (served_before_branch) continue;
     }
     if (const ActionEffects* e = deleter_of(*needed, effects)) {
@@ -68,7 +69,9 @@ void LiteralIndex::add_guard(const bt::Node& guard) {
 }
 
 bool LiteralIndex::is_guard(const bt::Node& node) const {
-  return node.id() < guards_.size() && guards_[node.id()] && node.children().size() == 2;
+  // The kind first: most nodes a conflict check reads are conditions.
+  return node.kind() == bt::NodeKind::Fallback && node.id() < guards_.size() &&
+         guards_[node.id()] && node.children().size() == 2;
 }
 
 const Literal* LiteralIndex::served_by(const bt::Node& node) const {
@@ -80,9 +83,10 @@ const Literal* LiteralIndex::achieved_by(const bt::Node& node) const {
     const auto kids = node.children();
     return kids.empty() ? nullptr : achieved_by(*kids.front());
   }
-  if (is_guard(node)) return achieved_by(*node.children()[1]);
-  if (node.kind() != bt::NodeKind::Condition || node.id() >= by_id_.size()) return nullptr;
-  return by_id_[node.id()];
+  if (node.kind() == bt::NodeKind::Condition) {
+    return node.id() < by_id_.size() ? by_id_[node.id()] : nullptr;
+  }
+  return is_guard(node) ? achieved_by(*node.children()[1]) : nullptr;
 }
 
 std::optional<ConflictReport> find_conflict(const bt::Node& unit,
