@@ -364,6 +364,16 @@ ActionRun tick_until_done(bt::Tree& tree, world::Simulation& sim, double max_sec
   return run;
 }
 
+// Four routes crossing where the robot stands (the origin): every spot within reach of it lies
+// near one of them.
+void cross_routes_at_the_origin(ManipulationContext& ctx) {
+  for (const double heading : {0.0, M_PI / 4, M_PI / 2, 3 * M_PI / 4}) {
+    const world::Pose2 a{-3 * std::cos(heading), -3 * std::sin(heading), heading};
+    const world::Pose2 b{3 * std::cos(heading), 3 * std::sin(heading), heading};
+    ctx.set_route("way" + std::to_string(heading), Route{b, {a, b}});
+  }
+}
+
 // PutDown keeps its spot clear of the robot's routes. Where every spot within reach lies near
 // one (four routes cross where the robot stands), it drives a short way first and puts the
 // object down from there, instead of failing until its retries run out.
@@ -374,11 +384,7 @@ TEST(PutDown, DrivesAShortWayWhenNoFreeSpotIsWithinReach) {
   spec.robot.initially_held = std::make_pair(std::string("arm"), std::string("cube"));
   world::Simulation sim{spec};
   ManipulationContext ctx{sim, DomainParams{}};
-  for (const double heading : {0.0, M_PI / 4, M_PI / 2, 3 * M_PI / 4}) {
-    const world::Pose2 a{-3 * std::cos(heading), -3 * std::sin(heading), heading};
-    const world::Pose2 b{3 * std::cos(heading), 3 * std::sin(heading), heading};
-    ctx.set_route("way" + std::to_string(heading), Route{b, {a, b}});
-  }
+  cross_routes_at_the_origin(ctx);
   sim.step(24);
   ASSERT_EQ(sim.held_object("arm"), "cube");
   bt::Tree tree{[&sim] { return sim.time(); }};
@@ -410,11 +416,7 @@ TEST(PutDown, TucksEveryArmBeforeItsShortDrive) {
   spec.robot.initially_held = std::make_pair(std::string("right"), std::string("cube"));
   world::Simulation sim{spec};
   ManipulationContext ctx{sim, DomainParams{}};
-  for (const double heading : {0.0, M_PI / 4, M_PI / 2, 3 * M_PI / 4}) {
-    const world::Pose2 a{-3 * std::cos(heading), -3 * std::sin(heading), heading};
-    const world::Pose2 b{3 * std::cos(heading), 3 * std::sin(heading), heading};
-    ctx.set_route("way" + std::to_string(heading), Route{b, {a, b}});
-  }
+  cross_routes_at_the_origin(ctx);
   // The left arm reaches out (travel is how the arms start).
   const world::CommandId reach = sim.follow_arm_path("left", {reaching_out}, 1.0);
   while (sim.command_status(reach).running())
