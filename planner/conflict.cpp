@@ -43,9 +43,10 @@ std::optional<ConflictReport> leftmost_conflict_in(const bt::ControlNode& parent
     if (needed == nullptr) continue;
     if (const Literal* served = literals.served_by(*left)) {
       bool served_before_branch = false;
-      for (auto s = left_it + 1; s != siblings.end() && *s != &branch; ++s) {
+      for (auto s = left_it + 1; !served_before_branch && s != siblings.end() && *s != &branch;
+           ++s) {
         const Literal* l = literals.achieved_by(**s);
-        if (l != nullptr && *l == *served) served_before_branch = true;
+        served_before_branch = l != nullptr && *l == *served;
       }
       if (served_before_branch) continue;
     }

@@ -26,8 +26,8 @@ class LiteralIndex {
  public:
   void add(const LiteralCondition& condition);
   /// Marks `guard`, a `Fallback(served, subtree)` whose first child is a planner condition:
-  /// `subtree` is needed only while `served` does not hold (a goal `unless` a literal; a
-  /// precondition hoisted out of the PPA subtree of `served`).
+  /// `subtree` is needed only while `served` does not hold (a precondition hoisted out of the
+  /// PPA subtree of `served`).
   void add_guard(const bt::Node& guard);
   /// The literal a subtree stands for when it sits in a Sequence: a planner condition's own
   /// literal, a PPA subtree's condition's literal, a guard's subtree's literal. Null for
