@@ -105,27 +105,30 @@ bt::Node& PabtPlanner::add_goal(const Literal& goal, const std::optional<Literal
   if (root == nullptr) throw std::logic_error("PabtPlanner::add_goal before initialize");
   bt::Node* node = &make_condition(goal);
   if (unless) {
-    // Unlike a hoisted precondition's guard, this one is not marked in `literals_`: conflict
-    // checks do not see such goals (as before guards existed). Marking it would make them
-    // protect the goal, a change of its own: in warehouse seed 28 the robot then hoists
-    // "clear the way to the bin" ahead of the goal of the cube in the way, and drives back
-    // and forth between the bin and the parcel it had put down.
-    auto& condition = make_condition(*unless);
-    guards_.insert(condition.id());
-    node = &tree_.create<bt::Fallback>("unless " + unless->to_string(), {&condition, node});
-    tree_nodes_ += 2;
+    // Unlike a hoisted precondition's guard (make_guard), this one is not marked in
+    // `literals_`: conflict checks do not see such goals (as before guards existed). Marking it
+    // would make them protect the goal, a change of its own: in warehouse seed 28 the robot
+    // then hoists "clear the way to the bin" ahead of the goal of the cube in the way, and
+    // drives back and forth between the bin and the parcel it had put down.
+    bt::ControlNode& guard = make_unless(*unless);
+    guard.add_child(*node);
+    node = &guard;
   }
   root->add_child(*node);
   ++tree_nodes_;
   return *node;
 }
 
-bt::ControlNode& PabtPlanner::make_guard(const Literal& served) {
-  auto& condition = make_condition(served);
+bt::ControlNode& PabtPlanner::make_unless(const Literal& literal) {
+  auto& condition = make_condition(literal);
   guards_.insert(condition.id());  // a guard's condition is never expanded
-  auto& guard = tree_.create<bt::Fallback>("unless " + served.to_string(), {&condition});
-  literals_.add_guard(guard);
   tree_nodes_ += 2;
+  return tree_.create<bt::Fallback>("unless " + literal.to_string(), {&condition});
+}
+
+bt::ControlNode& PabtPlanner::make_guard(const Literal& served) {
+  bt::ControlNode& guard = make_unless(served);
+  literals_.add_guard(guard);
   return guard;
 }
 

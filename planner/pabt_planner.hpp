@@ -94,8 +94,11 @@ class PabtPlanner {
   };
 
   std::vector<Candidate> failed_candidates() const;
-  /// A detached `Fallback(served, …)` holding only its condition (never expanded), marked as
-  /// a guard for conflict checks: the subtree added to it is needed only while `served` fails.
+  /// A detached `Fallback(literal, …)` named "unless literal", holding only its condition
+  /// (never expanded): what is added to it runs only while `literal` fails.
+  bt::ControlNode& make_unless(const Literal& literal);
+  /// `make_unless(served)`, marked as a guard for conflict checks: the subtree added to it is
+  /// needed only until `served` holds.
   bt::ControlNode& make_guard(const Literal& served);
   std::size_t ppa_depth(const bt::Node& n) const;
   ExpansionReport expand(LiteralCondition& condition, std::size_t depth,

@@ -28,6 +28,21 @@ struct EditFixture : ::testing::Test {
   testing::Facts facts;
   std::vector<std::string> log;
   std::vector<std::unique_ptr<ScriptedAction>> owner;
+
+  struct RunningSubtree {
+    ScriptedAction& act;
+    Sequence& sub;
+  };
+  // `root = Sequence(c, sub = Sequence(act))`, ticked once with c true: act is RUNNING.
+  RunningSubtree start_running_subtree() {
+    auto& act = ScriptedAction::add(tree, "act", log, owner);
+    auto& sub = tree.create<Sequence>("sub", {act.node});
+    auto& root = tree.create<Sequence>("root", {&facts.add(tree, "c"), &sub});
+    tree.set_root(root);
+    facts["c"] = true;
+    tree.tick();
+    return {act, sub};
+  }
 };
 
 TEST_F(EditFixture, IdsAreSequentialStableAndFindable) {
@@ -108,12 +123,7 @@ TEST_F(EditFixture, MoveLeftAndMoveBeforeParent) {
 }
 
 TEST_F(EditFixture, MovingARunningSubtreeKeepsItRunning) {
-  auto& act = ScriptedAction::add(tree, "act", log, owner);
-  auto& sub = tree.create<Sequence>("sub", {act.node});
-  auto& root = tree.create<Sequence>("root", {&facts.add(tree, "c"), &sub});
-  tree.set_root(root);
-  facts["c"] = true;
-  tree.tick();
+  auto [act, sub] = start_running_subtree();
   EXPECT_TRUE(tree.move_left(sub));
   EXPECT_EQ(act.node->status(), Status::Running);
   tree.tick();
@@ -123,21 +133,16 @@ TEST_F(EditFixture, MovingARunningSubtreeKeepsItRunning) {
 
 TEST_F(EditFixture, WrappingARunningSubtreeKeepsItRunningAndHaltable) {
   // The planner's guard: a hoisted subtree goes into `Fallback(served, subtree)`.
-  auto& act = ScriptedAction::add(tree, "act", log, owner);
-  auto& sub = tree.create<Sequence>("sub", {act.node});
-  auto& root = tree.create<Sequence>("root", {&facts.add(tree, "c"), &sub});
-  tree.set_root(root);
-  facts["c"] = true;
-  tree.tick();
+  auto [act, sub] = start_running_subtree();
   ASSERT_EQ(act.node->status(), Status::Running);
 
   auto& guard = tree.create<Fallback>("unless served", {&facts.add(tree, "served")});
   ASSERT_TRUE(tree.wrap(sub, guard, 1));
-  EXPECT_THAT(child_names(root), ElementsAre("c", "unless served"));
+  EXPECT_THAT(child_names(*tree.root()), ElementsAre("c", "unless served"));
   EXPECT_THAT(child_names(guard), ElementsAre("served", "sub"));
   EXPECT_EQ(guard.status(), Status::Running) << "takes the wrapped subtree's status";
   EXPECT_FALSE(tree.wrap(sub, guard, 1)) << "the wrapper is attached now";
-  EXPECT_FALSE(tree.wrap(root, tree.create<Fallback>("x"), 0)) << "the root has no slot";
+  EXPECT_FALSE(tree.wrap(*tree.root(), tree.create<Fallback>("x"), 0)) << "the root has no slot";
 
   tree.tick();  // `served` fails: the subtree is resumed, not restarted
   EXPECT_THAT(log, ElementsAre("started act"));
