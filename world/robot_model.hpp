@@ -135,6 +135,9 @@ class RobotModel {
   ArmFk fk(std::string_view arm, std::span<const double> q, const Pose2& base) const;
   /// Only the TCP pose (the cheapest query; for numerical IK). Does not allocate.
   Eigen::Isometry3d tcp_pose(std::size_t arm, std::span<const double> q, const Pose2& base) const;
+  /// Where arm `arm`'s first joint sits in the world for base pose `base`: every TCP position
+  /// the arm can take lies within `ArmModel::reach` of it, whatever the joints.
+  Eigen::Vector3d arm_origin(std::size_t arm, const Pose2& base) const;
   /// The geometric Jacobian of the TCP (rows: linear velocity, then angular velocity, both in
   /// the world frame; columns: the arm's joints) at `q`.
   Eigen::Matrix<double, 6, Eigen::Dynamic> tcp_jacobian(std::size_t arm, std::span<const double> q,

@@ -286,11 +286,19 @@ world::IgnoreSet support_of(const world::Simulation& sim, const Eigen::Vector3d&
 
 }  // namespace
 
+bool ManipulationContext::beyond_reach(std::size_t arm, const world::Pose2& base,
+                                       const Eigen::Vector3d& point, double slack) const {
+  const world::RobotModel& model = sim_.robot();
+  return (model.arm_origin(arm, base) - point).norm() > model.arm(arm).reach + slack;
+}
+
 std::optional<ReachPlan> ManipulationContext::plan_grasp(std::size_t arm, std::string_view object,
                                                          const world::Pose2& base,
                                                          GraspFamily family, std::size_t skip) {
   if (!sim_.object_exists(object)) return std::nullopt;
   const auto [shape, obj] = resting_frame(sim_.object_spec(object).shape, sim_.object_pose(object));
+  // Every grasp puts the TCP inside the object's extents.
+  if (beyond_reach(arm, base, obj.translation(), 0.5 * shape.size.norm())) return std::nullopt;
   GraspOptions go;
   go.pregrasp_distance = params_.pregrasp_distance;
   const Eigen::Vector3d to_robot =
@@ -367,6 +375,7 @@ std::optional<ReachPlan> ManipulationContext::plan_release(std::size_t arm,
     half_height = 0.5 * sim_.object_spec(*held).shape.height();
   }
   const Eigen::Vector3d target = centre - approach * along;
+  if (beyond_reach(arm, base, target, 0.0)) return std::nullopt;
   world::IgnoreSet at_target = support_of(sim_, centre - Eigen::Vector3d(0, 0, half_height));
   auto q_t = solve_ik(arm, base, target, approach, current);
   if (!q_t || !arm_config_free(arm, base, *q_t, at_target)) return std::nullopt;

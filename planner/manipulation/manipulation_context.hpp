@@ -117,6 +117,13 @@ class ManipulationContext {
                                               const Eigen::Vector3d& position,
                                               const Eigen::Vector3d& approach,
                                               std::span<const double> seed_q);
+  /// True when no joint positions of `arm`, on a base at `base`, bring its TCP within `slack`
+  /// of `point`: the point is farther from the arm's first joint than the arm is long. Lets a
+  /// reach query that must fail skip IK, which is dearest when it fails (every candidate
+  /// grasp, three solves each, every restart) and which conditions ask every tick as the base
+  /// drives up to a place.
+  bool beyond_reach(std::size_t arm, const world::Pose2& base, const Eigen::Vector3d& point,
+                    double slack) const;
   /// A grasp of `object` by `arm` from base pose `base`: the first grasp candidate whose
   /// approach, grasp and lift configurations IK reaches and the FCL scene finds free.
   std::optional<ReachPlan> plan_grasp(std::size_t arm, std::string_view object,

@@ -88,6 +88,25 @@ TEST_F(DomainFixture, PredicatesReadTheWorld) {
   EXPECT_THROW(domain.bind(parse_literal("holding(arm)")), std::invalid_argument);
 }
 
+// A reach query farther from the arm's first joint than the arm is long fails without IK: the
+// robot asks `reachable` every tick as it drives up to a cube, and a failing IK query tries
+// every grasp with every restart.
+TEST_F(DomainFixture, AReachBeyondTheArmsLengthFailsWithoutIk) {
+  sim.step(24);
+  const world::Pose2 at_cube{0.45 - 0.6, 0.4, 0.0};   // the cube 0.6 m ahead: in reach
+  const world::Pose2 too_far{0.45 - 1.25, 0.4, 0.0};  // 1.25 m ahead: 1.14 m from the shoulder
+  const Eigen::Vector3d cube = sim.object_pose("cube").translation();
+  EXPECT_FALSE(ctx.beyond_reach(0, at_cube, cube, 0.0));
+  EXPECT_TRUE(ctx.beyond_reach(0, too_far, cube, 0.0));
+  EXPECT_FALSE(ctx.beyond_reach(0, too_far, cube, 0.1)) << "the slack widens the sphere";
+
+  EXPECT_TRUE(ctx.plan_grasp(0, "cube", at_cube).has_value());
+  const std::size_t ik_before = ctx.stats().ik_queries;
+  EXPECT_FALSE(ctx.plan_grasp(0, "cube", too_far).has_value());
+  EXPECT_FALSE(ctx.plan_release(0, cube, too_far).has_value());
+  EXPECT_EQ(ctx.stats().ik_queries, ik_before);
+}
+
 TEST_F(DomainFixture, PickHasTopAndSideAlternativesCheapestFirst) {
   const auto alts = achievers("holding(arm, cube)");
   ASSERT_EQ(alts.size(), 2u);

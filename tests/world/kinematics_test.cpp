@@ -114,6 +114,20 @@ TEST_F(Kinematics, JacobianMatchesFiniteDifferences) {
   }
 }
 
+TEST_F(Kinematics, ArmOrigin_IsTheFirstJointAndEveryTcpLiesWithinReachOfIt) {
+  const Pose2 base{1.0, 2.0, pi / 2};
+  EXPECT_VEC_NEAR(robot.arm_origin(0, base), V(1.0, 2.15, 0.32));
+  // Stretched straight up, the TCP is exactly `reach` away: the bound is tight.
+  EXPECT_NEAR((tcp({0, -pi / 2, 0, 0}, base).translation() - robot.arm_origin(0, base)).norm(),
+              robot.arm(0).reach, 1e-9);
+  for (int k = 0; k < 50; ++k) {
+    const std::vector<double> q{std::sin(k * 1.3) * 2.5, std::cos(k * 0.7) * 1.5,
+                                std::sin(k * 2.1) * 2.4, std::cos(k * 1.9) * 1.8};
+    EXPECT_LE((tcp(q, base).translation() - robot.arm_origin(0, base)).norm(),
+              robot.arm(0).reach + 1e-9);
+  }
+}
+
 TEST_F(Kinematics, DualArm_ArmsMirrorEachOther) {
   const RobotModel dual = RobotModel::load(testing::robot_urdf("dual_arm.urdf"));
   const std::vector<double> zero{0, 0, 0, 0};
