@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -70,6 +71,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", a.out, "Folder for the generated files and scaling.jsonl");
   app.add_flag("--markdown", a.markdown, "Print the table as Markdown");
   CLI11_PARSE(app, argc, argv);
+  std::sort(a.objects.begin(), a.objects.end());
 
   try {
     fs::create_directories(a.out);
@@ -116,6 +118,7 @@ int main(int argc, char** argv) {
                                   {"full plans med"},
                                   {"planning CPU med (s)"},
                                   {"per object (ms)"},
+                                  {"per added object (ms)"},
                                   {"planner CPU med (s)"},
                                   {"per object (ms)"},
                                   {"sim time med (s)"},
@@ -123,6 +126,9 @@ int main(int argc, char** argv) {
     // Per executive: (N, median planning CPU) and (N, median planner CPU).
     std::map<std::string, std::vector<std::pair<int, double>>> cpu_by_n, planner_cpu_by_n;
     for (const std::string& e : pabt::batch::executives_for(a.executive)) {
+      // The previous N and its median planning CPU; 0 when its runs did not all succeed.
+      int previous_n = 0;
+      double previous_cpu = 0.0;
       for (const int n : a.objects) {
         std::vector<pabt::batch::ResultLine> runs;
         for (const auto& l : lines) {
@@ -146,6 +152,14 @@ int main(int argc, char** argv) {
         const auto per_object = [n](const std::optional<double>& v) {
           return v ? std::optional<double>(1000.0 * *v / n) : std::optional<double>();
         };
+        // What the objects added since the previous N cost each: flat when CPU grows linearly,
+        // whatever it costs to start; rising when it grows faster. The log-log exponent below
+        // is pulled up by a cheap small N even when these are flat.
+        std::optional<double> per_added;
+        if (all_succeeded && cpu && previous_n > 0 && n > previous_n)
+          per_added = 1000.0 * (*cpu - previous_cpu) / (n - previous_n);
+        previous_n = all_succeeded && cpu ? n : 0;
+        previous_cpu = cpu.value_or(0.0);
         table.add_row(
             {std::to_string(n), e, std::to_string(runs.size()),
              std::to_string(ok) + "/" + std::to_string(runs.size()), std::to_string(errors),
@@ -158,7 +172,7 @@ int main(int argc, char** argv) {
              format_number(pabt::batch::median(
                                values(runs, [](const auto& r) { return double(r.full_plans); })),
                            0),
-             format_number(cpu, 3), format_number(per_object(cpu), 1),
+             format_number(cpu, 3), format_number(per_object(cpu), 1), format_number(per_added, 1),
              format_number(planner_cpu, 3), format_number(per_object(planner_cpu), 1),
              format_number(
                  pabt::batch::median(values(runs, [](const auto& r) { return r.sim_time; })), 0),
@@ -185,9 +199,17 @@ int main(int argc, char** argv) {
       for (const auto& [e, points] : *series) {
         if (points.size() < 2) continue;
         std::printf(
-            "%s, %s: grows as N^%.2f (least squares over N = %d..%d; median %.3f s to %.3f s)\n",
+            "%s, %s: grows as N^%.2f (least squares over N = %d..%d; median %.3f s to %.3f s)",
             e.c_str(), name, exponent(points), points.front().first, points.back().first,
             points.front().second, points.back().second);
+        // The smallest N is the one most unlike the rest (one object: nothing else on its
+        // routes), and a log-log fit weighs it as much as all the large N together.
+        if (points.size() >= 3) {
+          const std::vector<std::pair<int, double>> rest(points.begin() + 1, points.end());
+          std::printf("; N^%.2f over N = %d..%d", exponent(rest), rest.front().first,
+                      rest.back().first);
+        }
+        std::printf("\n");
       }
     }
     std::cout << "results: " << (fs::path(a.out) / "scaling.jsonl").string() << "\n";
