@@ -200,12 +200,14 @@ std::vector<WorldAction::Step> PutDownAction::script() {
   std::vector<Step> steps{arm_steps::lift_clear(ctx_, arm_)};
   steps.push_back([this, detour] {
     detour->reset();
+    const std::string none =
+        "no free spot to put '" + object_ + "' down within reach, here or a short drive away";
+    if (ctx_.put_down_refuted_here(object_)) return StepResult::fail(none + " (searched before)");
     if (free_spot(ctx_.sim().base_pose())) return StepResult::done();
     *detour = detour_to_a_free_spot();
-    return detour->has_value()
-               ? StepResult::done()
-               : StepResult::fail("no free spot to put '" + object_ +
-                                  "' down within reach, here or a short drive away");
+    if (detour->has_value()) return StepResult::done();
+    ctx_.note_failed_put_down(object_);
+    return StepResult::fail(none);
   });
   // The drive's route was planned with every arm tucked: tuck them all, not only this one.
   std::vector<Step> tucks;

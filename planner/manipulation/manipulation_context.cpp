@@ -35,6 +35,11 @@ std::string reach_key(std::string_view arm, std::string_view place) {
   return std::string(arm) + "|" + std::string(place);
 }
 
+// What the failed put-down searches of an object are counted under (no place is named so).
+std::string put_down_key(std::string_view object) {
+  return "put-down|" + std::string(object);
+}
+
 // How near its start or goal a route may touch the place's own bodies: the base's half
 // diagonal (0.35 m for the robots in scenarios/robots) and a margin.
 constexpr double kEndContactRadius = 0.4;
@@ -398,11 +403,7 @@ bool ManipulationContext::reachable(std::string_view arm_name, std::string_view 
     return false;  // too far for any IK to succeed: skip the solver
   }
   std::string key = reach_key(arm_name, place);
-  if (const auto f = reach_failures_.find(key); f != reach_failures_.end()) {
-    for (const ReachFailures& r : f->second) {
-      if (r.count >= kFailuresRefutingReach && near_pose(r.base, base)) return false;
-    }
-  }
+  if (failures_here(key) >= kFailuresRefutingReach) return false;
   const auto held = sim_.held_object(arm_name);
   key += "|" + held.value_or("");
   if (auto it = reach_cache_.find(key); it != reach_cache_.end() &&
@@ -424,15 +425,37 @@ bool ManipulationContext::reachable(std::string_view arm_name, std::string_view 
 }
 
 void ManipulationContext::note_failed_reach(std::string_view arm, std::string_view place) {
-  auto& failures = reach_failures_[reach_key(arm, place)];
+  note_failure_here(reach_key(arm, place));
+}
+
+void ManipulationContext::note_failed_put_down(std::string_view object) {
+  note_failure_here(put_down_key(object));
+}
+
+bool ManipulationContext::put_down_refuted_here(std::string_view object) const {
+  return failures_here(put_down_key(object)) >= kFailuresRefutingPutDown;
+}
+
+void ManipulationContext::note_failure_here(const std::string& key) {
+  auto& failures = failures_by_pose_[key];
   const world::Pose2 base = sim_.base_pose();
-  for (ReachFailures& r : failures) {
-    if (near_pose(r.base, base)) {
-      ++r.count;
+  for (PoseFailures& f : failures) {
+    if (near_pose(f.base, base)) {
+      ++f.count;
       return;
     }
   }
   failures.push_back({base, 1});
+}
+
+int ManipulationContext::failures_here(std::string_view key) const {
+  const auto it = failures_by_pose_.find(key);
+  if (it == failures_by_pose_.end()) return 0;
+  const world::Pose2 base = sim_.base_pose();
+  for (const PoseFailures& f : it->second) {
+    if (near_pose(f.base, base)) return f.count;
+  }
+  return 0;
 }
 
 bool ManipulationContext::bind_route(std::size_t arm, const std::string& place,

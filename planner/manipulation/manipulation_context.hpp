@@ -143,6 +143,14 @@ class ManipulationContext {
   /// feedback) instead of the same attempt being repeated from the same spot.
   void note_failed_reach(std::string_view arm, std::string_view place);
   static constexpr int kFailuresRefutingReach = 2;
+  /// A search for a spot to put `object` down found none from the base's current pose, nor a
+  /// short drive away. After `kFailuresRefutingPutDown` such searches from one pose,
+  /// `put_down_refuted_here` is true there, and PutDown fails at once instead of searching
+  /// again: each search tries hundreds of spots with IK, and the tree retries PutDown every
+  /// tick while it has attempts left (a run in a narrow doorway spent 100 s of CPU on it).
+  void note_failed_put_down(std::string_view object);
+  bool put_down_refuted_here(std::string_view object) const;
+  static constexpr int kFailuresRefutingPutDown = 2;
 
   /// Base poses around `target` from which `arm` reaches `place`, nearest to the robot first.
   std::vector<world::Pose2> sample_base_poses(std::size_t arm, std::string_view place,
@@ -185,11 +193,15 @@ class ManipulationContext {
   PlaceRegistry places_;
   std::map<std::string, Route, std::less<>> routes_;
   std::map<std::string, ReachCacheEntry, std::less<>> reach_cache_;
-  struct ReachFailures {
+  // Failures in execution counted per base pose they happened at: reaches ("arm|place") and
+  // put-down searches ("put-down|object"). Driving elsewhere starts the count afresh.
+  struct PoseFailures {
     world::Pose2 base;
     int count = 0;
   };
-  std::map<std::string, std::vector<ReachFailures>, std::less<>> reach_failures_;  // arm|place
+  void note_failure_here(const std::string& key);
+  int failures_here(std::string_view key) const;
+  std::map<std::string, std::vector<PoseFailures>, std::less<>> failures_by_pose_;
   world::ArmJoints travel_joints_;
   MotionStats stats_;
   std::uint32_t query_counter_ = 0;

@@ -21,6 +21,7 @@ namespace pabt::planner::manipulation {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 
 std::string status_name(bt::Status s) {
@@ -415,6 +416,44 @@ TEST(PutDown, DrivesAShortWayWhenNoFreeSpotIsWithinReach) {
   EXPECT_GE(world::planar_distance(sim.base_pose(), {0.0, 0.0, 0.0}), 0.5) << "it drove first";
   const Eigen::Vector3d cube = sim.object_pose("cube").translation();
   EXPECT_GE(ctx.distance_to_routes(cube.head<2>()), DomainParams{}.put_down_clearance - 0.05);
+}
+
+// A search for a spot to put down tries hundreds of spots, a short drive away too. Where two
+// searches from one pose found none, PutDown fails at once there: the tree retries it every
+// tick while it has attempts left, and the same search from the same spot (it draws new
+// samples, but the world has not changed) found nothing twice already.
+TEST(PutDown, FailsAtOnceWhereTwoSearchesFoundNoSpot) {
+  world::SceneSpec spec = scene();
+  spec.objects.resize(1);  // the cube
+  spec.events.clear();
+  spec.robot.initially_held = std::make_pair(std::string("arm"), std::string("cube"));
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  // Routes every 0.8 m both ways: every spot of the floor lies within 0.4 m of one.
+  for (int k = -5; k <= 5; ++k) {
+    const double c = 0.8 * k;
+    ctx.set_route("x" + std::to_string(k), Route{{4, c, 0}, {{-4, c, 0}, {4, c, 0}}});
+    ctx.set_route("y" + std::to_string(k),
+                  Route{{c, 4, M_PI / 2}, {{c, -4, M_PI / 2}, {c, 4, M_PI / 2}}});
+  }
+  sim.step(24);
+  bt::Tree tree{[&sim] { return sim.time(); }};
+  auto& put_down = tree.adopt(std::make_unique<PutDownAction>(ctx, 0, "cube"), "PutDown");
+  tree.set_root(put_down);
+  std::vector<std::string> reasons;
+  std::vector<bool> searched;  // whether the attempt drew samples
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const std::mt19937_64 rng_before = ctx.rng();
+    const ActionRun run = tick_until_done(tree, sim, sim.time() + 10.0);
+    ASSERT_EQ(status_name(run.last), "FAILURE") << "attempt " << attempt;
+    reasons.push_back(put_down.failure_reason());
+    searched.push_back(ctx.rng() != rng_before);
+  }
+  EXPECT_THAT(reasons[0], HasSubstr("no free spot to put 'cube' down"));
+  EXPECT_THAT(reasons[1], Not(HasSubstr("searched before")));
+  EXPECT_THAT(reasons[2], HasSubstr("searched before"));
+  EXPECT_EQ(searched, (std::vector<bool>{true, true, false}));
+  EXPECT_EQ(sim.held_object("arm"), "cube");
 }
 
 // The short drive's route is planned with every arm tucked, so the dual-arm robot tucks the
