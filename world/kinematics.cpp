@@ -63,11 +63,6 @@ Eigen::Isometry3d RobotModel::tcp_pose(std::size_t arm_index, std::span<const do
   return base.to_isometry() * base_offsets_[links_[l].parent] * below;
 }
 
-Eigen::Vector3d RobotModel::arm_origin(std::size_t arm_index, const Pose2& base) const {
-  const LinkModel& first = links_[arms_.at(arm_index).joints.front().link];
-  return base.to_isometry() * (base_offsets_[first.parent] * first.joint_origin).translation();
-}
-
 Eigen::Matrix<double, 6, Eigen::Dynamic> RobotModel::tcp_jacobian(std::size_t arm_index,
                                                                   std::span<const double> q,
                                                                   const Pose2& base) const {

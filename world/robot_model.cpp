@@ -78,6 +78,7 @@ class RobotModelBuilder {
     add_links_depth_first();
     find_arms();
     compute_base_offsets();
+    compute_workspaces();
     return std::move(out_);
   }
 
@@ -242,6 +243,33 @@ class RobotModelBuilder {
     for (std::size_t i = 1; i < out_.links_.size(); ++i) {
       const LinkModel& l = out_.links_[i];
       if (l.arm < 0) out_.base_offsets_[i] = out_.base_offsets_[l.parent] * l.joint_origin;
+    }
+  }
+
+  // The ball around the first joint with radius `reach`, moved to the second joint when the
+  // first turns about an axis through it (a turret: yaw, then a pitch joint straight above):
+  // that joint then stays put whatever the first does, and the ball shrinks by the offset.
+  void compute_workspaces() {
+    for (ArmModel& arm : out_.arms_) {
+      const int first = arm.joints.front().link;
+      const LinkModel& first_link = out_.links_[first];
+      Eigen::Isometry3d centre = out_.base_offsets_[first_link.parent] * first_link.joint_origin;
+      int centre_link = first;
+      if (arm.joints.size() > 1) {
+        const int second = arm.joints[1].link;
+        Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // first → second joint
+        for (int l = second; l != first; l = out_.links_[l].parent)
+          offset = out_.links_[l].joint_origin * offset;
+        const Eigen::Vector3d along = offset.translation();
+        if (along.cross(first_link.axis).norm() <= 1e-9 * std::max(1.0, along.norm())) {
+          centre = centre * offset;
+          centre_link = second;
+        }
+      }
+      arm.workspace_centre = centre.translation();
+      arm.workspace_radius = 0.0;
+      for (int l = arm.tcp_link; l != centre_link; l = out_.links_[l].parent)
+        arm.workspace_radius += out_.links_[l].joint_origin.translation().norm();
     }
   }
 

@@ -79,6 +79,12 @@ struct ArmModel {
   /// An upper bound on the distance from the first joint to the TCP (metres): the sum of the
   /// link offsets along the chain. For sampling base poses near a target.
   double reach = 0.0;
+  /// A ball, in the root frame, that holds every TCP position the arm can take whatever its
+  /// joints: around the first joint, or around the second when the first turns about an axis
+  /// through it (a yaw joint under a shoulder pitch); the radius sums the link offsets beyond
+  /// the centre. Tighter than `reach`: for refusing IK queries that cannot succeed.
+  Eigen::Vector3d workspace_centre = Eigen::Vector3d::Zero();
+  double workspace_radius = 0.0;
 
   std::size_t dof() const { return joints.size(); }
 };
@@ -135,9 +141,11 @@ class RobotModel {
   ArmFk fk(std::string_view arm, std::span<const double> q, const Pose2& base) const;
   /// Only the TCP pose (the cheapest query; for numerical IK). Does not allocate.
   Eigen::Isometry3d tcp_pose(std::size_t arm, std::span<const double> q, const Pose2& base) const;
-  /// Where arm `arm`'s first joint sits in the world for base pose `base`: every TCP position
-  /// the arm can take lies within `ArmModel::reach` of it, whatever the joints.
-  Eigen::Vector3d arm_origin(std::size_t arm, const Pose2& base) const;
+  /// `ArmModel::workspace_centre` in the world for base pose `base`: every TCP position the
+  /// arm can take there lies within `ArmModel::workspace_radius` of it.
+  Eigen::Vector3d workspace_centre(std::size_t arm, const Pose2& base) const {
+    return base.to_isometry() * arms_.at(arm).workspace_centre;
+  }
   /// The geometric Jacobian of the TCP (rows: linear velocity, then angular velocity, both in
   /// the world frame; columns: the arm's joints) at `q`.
   Eigen::Matrix<double, 6, Eigen::Dynamic> tcp_jacobian(std::size_t arm, std::span<const double> q,

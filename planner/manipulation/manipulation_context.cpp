@@ -294,7 +294,8 @@ world::IgnoreSet support_of(const world::Simulation& sim, const Eigen::Vector3d&
 bool ManipulationContext::beyond_reach(std::size_t arm, const world::Pose2& base,
                                        const Eigen::Vector3d& point, double slack) const {
   const world::RobotModel& model = sim_.robot();
-  return (model.arm_origin(arm, base) - point).norm() > model.arm(arm).reach + slack;
+  return (model.workspace_centre(arm, base) - point).norm() >
+         model.arm(arm).workspace_radius + slack;
 }
 
 std::optional<ReachPlan> ManipulationContext::plan_grasp(std::size_t arm, std::string_view object,

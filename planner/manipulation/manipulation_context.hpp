@@ -118,7 +118,7 @@ class ManipulationContext {
                                               const Eigen::Vector3d& approach,
                                               std::span<const double> seed_q);
   /// True when no joint positions of `arm`, on a base at `base`, bring its TCP within `slack`
-  /// of `point`: the point is farther from the arm's first joint than the arm is long. Lets a
+  /// of `point`: the point lies outside the arm's workspace ball (`world::ArmModel`). Lets a
   /// reach query that must fail skip IK, which is dearest when it fails (every candidate
   /// grasp, three solves each, every restart) and which conditions ask every tick as the base
   /// drives up to a place.

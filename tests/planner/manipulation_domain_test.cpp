@@ -89,17 +89,18 @@ TEST_F(DomainFixture, PredicatesReadTheWorld) {
   EXPECT_THROW(domain.bind(parse_literal("holding(arm)")), std::invalid_argument);
 }
 
-// A reach query farther from the arm's first joint than the arm is long fails without IK: the
-// robot asks `reachable` every tick as it drives up to a cube, and a failing IK query tries
-// every grasp with every restart.
+// A reach query outside the arm's workspace ball fails without IK: the robot asks `reachable`
+// every tick as it drives up to a cube, and a failing IK query tries every grasp with every
+// restart.
 TEST_F(DomainFixture, AReachBeyondTheArmsLengthFailsWithoutIk) {
   sim.step(24);
+  // The shoulder is 0.15 m ahead of the base's centre, 0.52 m up, and reaches 0.87 m.
   const world::Pose2 at_cube{0.45 - 0.6, 0.4, 0.0};   // the cube 0.6 m ahead: in reach
-  const world::Pose2 too_far{0.45 - 1.25, 0.4, 0.0};  // 1.25 m ahead: 1.14 m from the shoulder
+  const world::Pose2 too_far{0.45 - 0.95, 0.4, 0.0};  // 0.95 m ahead: 0.94 m from the shoulder
   const Eigen::Vector3d cube = sim.object_pose("cube").translation();
   EXPECT_FALSE(ctx.beyond_reach(0, at_cube, cube, 0.0));
   EXPECT_TRUE(ctx.beyond_reach(0, too_far, cube, 0.0));
-  EXPECT_FALSE(ctx.beyond_reach(0, too_far, cube, 0.1)) << "the slack widens the sphere";
+  EXPECT_FALSE(ctx.beyond_reach(0, too_far, cube, 0.1)) << "the slack widens the ball";
 
   EXPECT_TRUE(ctx.plan_grasp(0, "cube", at_cube).has_value());
   const std::size_t ik_before = ctx.stats().ik_queries;

@@ -114,18 +114,26 @@ TEST_F(Kinematics, JacobianMatchesFiniteDifferences) {
   }
 }
 
-TEST_F(Kinematics, ArmOrigin_IsTheFirstJointAndEveryTcpLiesWithinReachOfIt) {
+TEST_F(Kinematics, Workspace_IsTheBallAroundTheShoulderPitchThatHoldsEveryTcp) {
+  // The yaw joint turns about the vertical through the pitch joint above it, so the ball is
+  // centred on the pitch joint, and its radius is the chain beyond: 0.40 + 0.35 + 0.12.
+  EXPECT_NEAR(robot.arm(0).workspace_radius, 0.87, 1e-12);
   const Pose2 base{1.0, 2.0, pi / 2};
-  EXPECT_VEC_NEAR(robot.arm_origin(0, base), V(1.0, 2.15, 0.32));
-  // Stretched straight up, the TCP is exactly `reach` away: the bound is tight.
-  EXPECT_NEAR((tcp({0, -pi / 2, 0, 0}, base).translation() - robot.arm_origin(0, base)).norm(),
-              robot.arm(0).reach, 1e-9);
+  EXPECT_VEC_NEAR(robot.workspace_centre(0, base), V(1.0, 2.15, 0.52));
+  // Stretched straight up, the TCP is on the ball's surface: the bound is tight.
+  EXPECT_NEAR(
+      (tcp({0.7, -pi / 2, 0, 0}, base).translation() - robot.workspace_centre(0, base)).norm(),
+      robot.arm(0).workspace_radius, 1e-9);
   for (int k = 0; k < 50; ++k) {
     const std::vector<double> q{std::sin(k * 1.3) * 2.5, std::cos(k * 0.7) * 1.5,
                                 std::sin(k * 2.1) * 2.4, std::cos(k * 1.9) * 1.8};
-    EXPECT_LE((tcp(q, base).translation() - robot.arm_origin(0, base)).norm(),
-              robot.arm(0).reach + 1e-9);
+    EXPECT_LE((tcp(q, base).translation() - robot.workspace_centre(0, base)).norm(),
+              robot.arm(0).workspace_radius + 1e-9);
   }
+  // Each arm of the dual-arm robot has its own ball, at its own shoulder.
+  const RobotModel dual = RobotModel::load(testing::robot_urdf("dual_arm.urdf"));
+  EXPECT_VEC_NEAR(dual.workspace_centre(0, {}), V(0.12, 0.16, 0.52));
+  EXPECT_VEC_NEAR(dual.workspace_centre(1, {}), V(0.12, -0.16, 0.52));
 }
 
 TEST_F(Kinematics, DualArm_ArmsMirrorEachOther) {
