@@ -64,11 +64,7 @@ int run_batch_command(const BatchArgs& a) {
   std::ofstream file;
   std::ostream* out = &std::cout;
   if (a.out != "-") {
-    file.open(a.out, std::ios::trunc);
-    if (!file) {
-      std::cerr << "pabt batch: cannot write " << a.out << "\n";
-      return kExitBadInput;
-    }
+    file = open_output(a.out, "results");
     out = &file;
   }
 

@@ -1,9 +1,12 @@
 #include "executive/cli/cli_support.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <ostream>
+#include <stdexcept>
 
 #include "executive/scenario_loader.hpp"
 #include "planner/manipulation/manipulation_domain.hpp"
@@ -42,6 +45,21 @@ std::vector<std::filesystem::path> scenario_files(const std::vector<std::string>
   }
   std::sort(files.begin(), files.end());
   return files;
+}
+
+std::ofstream open_output(const std::filesystem::path& file, std::string_view what) {
+  if (file.has_parent_path()) {
+    std::error_code ignored;  // a folder that cannot be made shows as the file not opening
+    std::filesystem::create_directories(file.parent_path(), ignored);
+  }
+  errno = 0;
+  std::ofstream out(file, std::ios::trunc);
+  if (!out) {
+    std::string message = file.string() + ": cannot write the " + std::string(what);
+    if (errno != 0) message += " (" + std::string(std::strerror(errno)) + ")";
+    throw std::runtime_error(message);
+  }
+  return out;
 }
 
 int guarded(const std::function<int()>& body) {

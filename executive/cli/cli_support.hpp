@@ -4,10 +4,12 @@
 // and the world's URDF reader, printing errors and summaries, and the exit codes.
 
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "executive/run_report.hpp"
@@ -31,6 +33,11 @@ std::vector<std::filesystem::path> scenario_files(const std::vector<std::string>
 /// scenario errors (`FILE:LINE:COLUMN: message`), world errors (a URDF the world cannot
 /// simulate: `FILE: part: message`), and any other error with its message.
 int guarded(const std::function<int()>& body);
+
+/// Opens `file` for writing, truncated, creating its folder when missing (as `--trace` and
+/// `--dot-dir` do). Throws std::runtime_error "FILE: cannot write the WHAT (reason)" when it
+/// cannot: callers open before a long run, not after it.
+std::ofstream open_output(const std::filesystem::path& file, std::string_view what);
 
 /// The short summary `pabt run` prints.
 void print_summary(const executive::RunReport& report, std::ostream& out);

@@ -36,7 +36,7 @@ int generate(const GenerateArgs& a) {
     std::cout << yaml;
     return kExitOk;
   }
-  std::ofstream out(a.out);
+  std::ofstream out = open_output(a.out, "scenario");
   out << yaml;
   if (!out.flush()) {
     std::cerr << "pabt generate: cannot write " << a.out << "\n";

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 
 #include "executive/cli/commands.hpp"
 #include "executive/executive.hpp"
@@ -46,6 +47,8 @@ int run(const RunArgs& a) {
     };
   }
   if (!a.quiet) std::cout << "running " << scenario.name << " (" << scenario.file.string() << ")\n";
+  std::ofstream report_file;  // opened now, so that a bad path fails before the run
+  if (!a.report.empty()) report_file = open_output(a.report, "report");
   executive::Executive exec(scenario, options);
   const executive::RunReport report = exec.run();
   if (live) std::fprintf(stderr, "\r%80s\r", "");
@@ -55,8 +58,9 @@ int run(const RunArgs& a) {
               << "/, the refined tree is " << report.dot_files.back().string() << "\n";
   }
   if (!a.trace.empty()) std::cout << "  trace: " << a.trace << "\n";
-  if (!a.report.empty()) {
-    std::ofstream(a.report) << executive::to_json(report);
+  if (report_file.is_open()) {
+    report_file << executive::to_json(report);
+    if (!report_file.flush()) throw std::runtime_error(a.report + ": cannot write the report");
     std::cout << "  report: " << a.report << "\n";
   }
   return report.outcome == executive::Outcome::GoalReached ? kExitOk : kExitNotReached;

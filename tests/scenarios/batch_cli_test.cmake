@@ -202,6 +202,14 @@ pabt_expect(2 ARGS batch scenarios/moving_obstacle.yaml --seeds 5..1 --out ${WOR
 pabt_expect(2 ARGS batch scenarios/moving_obstacle.yaml --seeds 1 --shard 3/3 --out ${WORK}/x.jsonl ERR_MATCH "0 <= I < N")
 pabt_expect(2 ARGS batch ${WORK}/no_such_folder --seeds 1 --out ${WORK}/x.jsonl ERR_MATCH "no such file or folder")
 pabt_expect(2 ARGS summarize ${WORK}/bad.yaml ERR_MATCH "bad.yaml:1: not a batch result")
+# The results' folder is made when missing; a path that cannot be a file fails before any run.
+pabt_expect(0 ARGS batch scenarios/unachievable.yaml --seeds 1 --jobs 1 --quiet
+            --out ${WORK}/new/folder/r.jsonl)
+if(NOT EXISTS "${WORK}/new/folder/r.jsonl")
+  message(FATAL_ERROR "pabt batch did not make the folder of --out")
+endif()
+pabt_expect(2 ARGS batch scenarios/unachievable.yaml --seeds 1 --out ${WORK}/serial.jsonl/r.jsonl
+            ERR_MATCH "serial.jsonl/r.jsonl: cannot write the results")
 
 # Generated scenarios are valid files.
 pabt_expect(0 ARGS generate rearrangement --objects 5 --seed 2 --out ${WORK}/rearrangement_5.yaml)

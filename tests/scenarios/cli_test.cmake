@@ -36,6 +36,14 @@ if(NOT report MATCHES "\"outcome\": \"goal_reached\"")
   message(FATAL_ERROR "report.json does not say goal_reached")
 endif()
 
+# --report makes its folder; a report path that cannot be a file fails before the run.
+expect_run(1 ARGS run scenarios/unachievable.yaml --quiet --report ${WORK}/reports/u.json)
+if(NOT EXISTS "${WORK}/reports/u.json")
+  message(FATAL_ERROR "pabt run did not make the folder of --report")
+endif()
+expect_run(2 ARGS run scenarios/unachievable.yaml --quiet --report ${WORK}/a.jsonl/u.json
+           ERR_MATCH "a.jsonl/u.json: cannot write the report")
+
 # The same scenario and seed give a byte-identical trace.
 expect_run(0 ARGS run scenarios/moving_obstacle.yaml --quiet --trace ${WORK}/b.jsonl)
 file(SHA256 "${WORK}/a.jsonl" ha)
