@@ -35,6 +35,10 @@ std::string reach_key(std::string_view arm, std::string_view place) {
   return std::string(arm) + "|" + std::string(place);
 }
 
+// A release approach whose direction rises more steeply than this (its cosine with the world's
+// up) is not tried: the arm cannot put an object down from below.
+constexpr double kHighestReleaseApproach = 0.1;
+
 // What the failed put-down searches of an object are counted under (no place is named so).
 std::string put_down_key(std::string_view object) {
   return "put-down|" + std::string(object);
@@ -353,6 +357,7 @@ std::optional<ReachPlan> ManipulationContext::plan_release(std::size_t arm,
   Eigen::Vector3d approach(0, 0, -1);
   double along = 0.0;  // TCP → object centre, along the approach
   double half_height = 0.0;
+  bool gripper_points_up = false;
   if (held) {
     // The object must end upright: the approach makes the same angle with the world's up as
     // the TCP's approach axis makes with the object's up now (180° for a top-down grasp: the
@@ -360,13 +365,28 @@ std::optional<ReachPlan> ManipulationContext::plan_release(std::size_t arm,
     const Eigen::Isometry3d tcp = motion_tcp(sim_.tcp_pose(arm_name));
     const Eigen::Isometry3d object = sim_.object_pose(*held);
     const Eigen::Isometry3d tcp_T_object = tcp.inverse() * object;
-    // The object's axis that points most nearly up now is the one to put up again.
+    // The object's axis that points most nearly up now is the one to put up again: the arm
+    // carries an object as it took it, with the gripper pointing down or level.
     int k = 0;
     for (int i = 1; i < 3; ++i) {
       if (std::abs(object.linear()(2, i)) > std::abs(object.linear()(2, k))) k = i;
     }
-    const double sign = object.linear()(2, k) >= 0.0 ? 1.0 : -1.0;
-    const double cos_up = std::clamp(sign * tcp_T_object.linear().col(k).z(), -1.0, 1.0);
+    double sign = object.linear()(2, k) >= 0.0 ? 1.0 : -1.0;
+    double cos_up = std::clamp(sign * tcp_T_object.linear().col(k).z(), -1.0, 1.0);
+    gripper_points_up = tcp.linear().col(2).z() > kHighestReleaseApproach;  // approach axis
+    if (gripper_points_up || cos_up > kHighestReleaseApproach) {
+      // The arm points the gripper up now (a motion stopped short left it so): "up now" says
+      // nothing about how the object rests, and may even need the gripper to come from below.
+      // Put up the axis that a gripper pointing down holds up: the one most nearly along the
+      // approach (for a cylinder only its own axis: lying, it rolls).
+      const bool cylinder = sim_.object_spec(*held).shape.type == world::ShapeType::Cylinder;
+      k = 2;
+      for (int i = 0; i < 2 && !cylinder; ++i) {
+        if (std::abs(tcp_T_object.linear()(2, i)) > std::abs(tcp_T_object.linear()(2, k))) k = i;
+      }
+      sign = tcp_T_object.linear()(2, k) > 0.0 ? -1.0 : 1.0;
+      cos_up = std::clamp(sign * tcp_T_object.linear().col(k).z(), -1.0, 0.0);
+    }
     // Level in the vertical plane through the arm's first (yaw) joint, the only plane a
     // yaw-then-pitch arm can tilt its approach in; the plane through the base's centre misses
     // it by the shoulder's offset, which IK's 0.05 rad approach tolerance does not forgive.
@@ -384,6 +404,11 @@ std::optional<ReachPlan> ManipulationContext::plan_release(std::size_t arm,
   if (beyond_reach(arm, base, target, 0.0)) return std::nullopt;
   world::IgnoreSet at_target = support_of(sim_, centre - Eigen::Vector3d(0, 0, half_height));
   auto q_t = solve_ik(arm, base, target, approach, current);
+  if ((!q_t || !arm_config_free(arm, base, *q_t, at_target)) && gripper_points_up) {
+    // Solved from where the arm is (raised, by a motion stopped short), IK may fold it into
+    // the robot; solve once more from the travel pose, where the arm carries objects.
+    q_t = solve_ik(arm, base, target, approach, travel_joints_[arm]);
+  }
   if (!q_t || !arm_config_free(arm, base, *q_t, at_target)) return std::nullopt;
   auto q_a = solve_ik(arm, base, target - approach * params_.pregrasp_distance, approach, *q_t);
   if (!q_a || !arm_config_free(arm, base, *q_a, {})) return std::nullopt;

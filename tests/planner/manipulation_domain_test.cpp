@@ -305,6 +305,35 @@ TEST_F(DomainFixture, RechargeNeedsTheCharger) {
   EXPECT_EQ(alts[0].preconditions.front().to_string(), "robot_at(charger)");
 }
 
+// An arm motion stopped short (by a wall) can leave the arm raised with the gripper pointing
+// up, holding the cube it took from above upside down relative to how it rested. Putting down
+// the cube's axis that is most nearly up now would need the gripper to come from below, which
+// no arm can; the release comes from above instead (blocking_cube seed 31 ended unachievable,
+// every put-down spot "out of reach").
+TEST(PlaceApproach, ACubeHeldWithTheGripperPointingUpIsPutDownFromAbove) {
+  world::SceneSpec spec = scene();
+  spec.objects.resize(1);  // the cube
+  spec.events.clear();
+  // Held as from above: in the travel pose the gripper points (almost) straight down.
+  spec.robot.initially_held = std::make_pair(std::string("arm"), std::string("cube"));
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  const std::vector<double> raised{-0.28, -0.52, -0.91, 0.69};  // where seed 31's arm stopped
+  const world::CommandId raise = sim.follow_arm_path("arm", {raised}, 1.0);
+  while (sim.command_status(raise).running())
+    sim.step();
+  ASSERT_TRUE(sim.command_status(raise).succeeded());
+  ASSERT_EQ(sim.held_object("arm"), "cube");
+  const auto approach_up = [&](std::span<const double> q) {
+    return sim.robot().tcp_pose(0, q, sim.base_pose()).linear().col(0).z();  // TCP x: approach
+  };
+  ASSERT_GT(approach_up(sim.joint_positions("arm")), 0.5) << "the gripper points up";
+
+  const auto plan = ctx.plan_release(0, {0.6, 0.3, 0.027}, sim.base_pose());
+  ASSERT_TRUE(plan.has_value()) << "no release of the cube in front of the robot";
+  EXPECT_LT(approach_up(plan->q_target), -0.95) << "the release comes from above";
+}
+
 // ---- an arm motion stopped by a mover waits for it ------------------------------------------
 
 // The robot of scene() with its arm stretched out ahead, nothing else around but `cart`: a box
