@@ -305,17 +305,23 @@ TEST_F(DomainFixture, RechargeNeedsTheCharger) {
   EXPECT_EQ(alts[0].preconditions.front().to_string(), "robot_at(charger)");
 }
 
+// scene() with only the cube, held by the arm in its travel pose, and no events.
+world::SceneSpec holding_the_cube() {
+  world::SceneSpec spec = scene();
+  spec.objects.resize(1);  // the cube
+  spec.events.clear();
+  spec.robot.initially_held = std::make_pair(std::string("arm"), std::string("cube"));
+  return spec;
+}
+
 // An arm motion stopped short (by a wall) can leave the arm raised with the gripper pointing
 // up, holding the cube it took from above upside down relative to how it rested. Putting down
 // the cube's axis that is most nearly up now would need the gripper to come from below, which
 // no arm can; the release comes from above instead (blocking_cube seed 31 ended unachievable,
 // every put-down spot "out of reach").
 TEST(PlaceApproach, ACubeHeldWithTheGripperPointingUpIsPutDownFromAbove) {
-  world::SceneSpec spec = scene();
-  spec.objects.resize(1);  // the cube
-  spec.events.clear();
   // Held as from above: in the travel pose the gripper points (almost) straight down.
-  spec.robot.initially_held = std::make_pair(std::string("arm"), std::string("cube"));
+  const world::SceneSpec spec = holding_the_cube();
   world::Simulation sim{spec};
   ManipulationContext ctx{sim, DomainParams{}};
   const std::vector<double> raised{-0.28, -0.52, -0.91, 0.69};  // where seed 31's arm stopped
@@ -428,10 +434,7 @@ void cross_routes_at_the_origin(ManipulationContext& ctx) {
 // one (four routes cross where the robot stands), it drives a short way first and puts the
 // object down from there, instead of failing until its retries run out.
 TEST(PutDown, DrivesAShortWayWhenNoFreeSpotIsWithinReach) {
-  world::SceneSpec spec = scene();
-  spec.objects.resize(1);  // the cube
-  spec.events.clear();
-  spec.robot.initially_held = std::make_pair(std::string("arm"), std::string("cube"));
+  const world::SceneSpec spec = holding_the_cube();
   world::Simulation sim{spec};
   ManipulationContext ctx{sim, DomainParams{}};
   cross_routes_at_the_origin(ctx);
@@ -453,10 +456,7 @@ TEST(PutDown, DrivesAShortWayWhenNoFreeSpotIsWithinReach) {
 // tick while it has attempts left, and the same search from the same spot (it draws new
 // samples, but the world has not changed) found nothing twice already.
 TEST(PutDown, FailsAtOnceWhereTwoSearchesFoundNoSpot) {
-  world::SceneSpec spec = scene();
-  spec.objects.resize(1);  // the cube
-  spec.events.clear();
-  spec.robot.initially_held = std::make_pair(std::string("arm"), std::string("cube"));
+  const world::SceneSpec spec = holding_the_cube();
   world::Simulation sim{spec};
   ManipulationContext ctx{sim, DomainParams{}};
   // Routes every 0.8 m both ways: every spot of the floor lies within 0.4 m of one.
