@@ -270,6 +270,47 @@ struct CollisionScene::Impl {
     return std::nullopt;
   }
 
+  // Whether a world body that `ignore` does not skip comes near enough to `path` for the robot
+  // in configuration `q` to touch it anywhere along it: a cheap test that never says no when
+  // a sweep could hit. Whatever its heading, the robot stays within the disc around its base
+  // point that holds its parts' and carried objects' boxes at the base frame's origin, and
+  // the swept poses lie on the path's segments; a body's part is near when the centre of its
+  // box is within that radius plus the box's half diagonal of a segment.
+  bool body_near_path(std::span<const Pose2> path, const ArmJoints& q,
+                      const IgnoreSet& ignore) const {
+    place_robot(Pose2{}, q);
+    double radius = 0.0;
+    const auto grow = [&radius](const Object& o) {
+      const fcl::AABBd& box = o.getAABB();
+      for (const double x : {box.min_.x(), box.max_.x()})
+        for (const double y : {box.min_.y(), box.max_.y()})
+          radius = std::max(radius, std::hypot(x, y));
+    };
+    for (const RobotPart& p : robot_parts)
+      grow(*p.part.object);
+    for (const Body* body : held) {
+      if (ignore.ignores(body->name, body->category)) continue;
+      for (const Part& part : body->carried)
+        grow(*part.object);
+    }
+    for (const auto& [name, body] : bodies) {
+      // Held objects are tested where the configuration carries them (robot_hit skips their
+      // place in the world), so their boxes are in `radius` above.
+      if (body->attached_arm >= 0 || ignore.ignores(body->name, body->category)) continue;
+      for (const Part& part : body->parts) {
+        const fcl::AABBd& box = part.object->getAABB();
+        const Eigen::Vector3d centre = box.center();
+        const Pose2 at{centre.x(), centre.y(), 0.0};
+        const double reach = radius + 0.5 * Eigen::Vector2d(box.width(), box.height()).norm();
+        for (std::size_t s = 0; s < path.size(); ++s) {
+          const Pose2& a = s == 0 ? path[0] : path[s - 1];
+          if (distance_to_segment(at, a, path[s]) <= reach) return true;
+        }
+      }
+    }
+    return false;
+  }
+
   // The FCL objects for a name: a world body's parts or a robot link's parts (placed at the
   // current configuration).
   std::vector<const Object*> objects_of(std::string_view name) const {
@@ -429,6 +470,8 @@ std::optional<PathBlocker> CollisionScene::first_base_path_blocker(std::span<con
   // Self-collision cannot change along a base path (the joints stay put).
   IgnoreSet world_only = ignore;
   world_only.add(BodyCategory::Robot);
+  // path_clear asks this every tick for the rest of a route: most often nothing lies near it.
+  if (!impl_->body_near_path(path, q, world_only)) return std::nullopt;
   const double angular_resolution = 2.5 * resolution;
   for (std::size_t s = 0; s < path.size(); ++s) {
     const Pose2& a = s == 0 ? path[0] : path[s - 1];

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -32,6 +33,15 @@ inline double wrap_angle(double a) {
 /// Planar distance between two base poses (heading ignored).
 inline double planar_distance(const Pose2& a, const Pose2& b) {
   return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+/// Planar distance from `p` to the segment from `a` to `b` (headings ignored).
+inline double distance_to_segment(const Pose2& p, const Pose2& a, const Pose2& b) {
+  const Eigen::Vector2d ab = b.position() - a.position();
+  const double len2 = ab.squaredNorm();
+  const double f =
+      len2 < 1e-12 ? 0.0 : std::clamp((p.position() - a.position()).dot(ab) / len2, 0.0, 1.0);
+  return (p.position() - (a.position() + f * ab)).norm();
 }
 
 }  // namespace pabt::world

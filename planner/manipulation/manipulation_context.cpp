@@ -62,14 +62,6 @@ JointLimits limits_of(const world::ArmModel& arm) {
   return l;
 }
 
-double distance_to_segment(const world::Pose2& p, const world::Pose2& a, const world::Pose2& b) {
-  const Eigen::Vector2d ab = b.position() - a.position();
-  const double len2 = ab.squaredNorm();
-  const double f =
-      len2 < 1e-12 ? 0.0 : std::clamp((p.position() - a.position()).dot(ab) / len2, 0.0, 1.0);
-  return (p.position() - (a.position() + f * ab)).norm();
-}
-
 }  // namespace
 
 std::pair<world::Shape, Eigen::Isometry3d> resting_frame(const world::Shape& shape,
@@ -203,7 +195,7 @@ std::vector<world::Pose2> ManipulationContext::remaining_route(const Route& rout
   std::size_t best = 0;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < route.path.size(); ++i) {
-    const double d = distance_to_segment(here, route.path[i], route.path[i + 1]);
+    const double d = world::distance_to_segment(here, route.path[i], route.path[i + 1]);
     if (d < best_d) {
       best_d = d;
       best = i;
@@ -221,7 +213,7 @@ double ManipulationContext::distance_to_routes(const Eigen::Vector2d& point) con
   const world::Pose2 p{point.x(), point.y(), 0.0};
   for (const auto& [name, route] : routes_) {
     for (std::size_t i = 0; i + 1 < route.path.size(); ++i) {
-      best = std::min(best, distance_to_segment(p, route.path[i], route.path[i + 1]));
+      best = std::min(best, world::distance_to_segment(p, route.path[i], route.path[i + 1]));
     }
   }
   return best;

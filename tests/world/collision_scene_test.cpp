@@ -249,6 +249,33 @@ TEST(CollisionScene, SweptBasePath_WithGivenJointsIgnoresWhereTheArmIsNow) {
       << "the folded arm reaches 0.45 m ahead, short of the post";
 }
 
+// The sweep's cheap first pass (is any body near the path at all?) must count what the arm
+// holds: here only the held bar, 0.15 m past the end of the outstretched arm, reaches the post.
+TEST(CollisionScene, SweptBasePath_AHeldObjectSweepsToo) {
+  SceneSpec s = robot_scene();  // the arm starts outstretched: the TCP is at x ≈ 1.02
+  ObjectSpec bar = cube("bar", {3.0, 3.0, 0.025});
+  bar.shape = Shape::box(0.3, 0.05, 0.05);  // held centred on the TCP, along the arm
+  s.objects = {bar};
+  s.robot.initially_held = {{"arm", "bar"}};
+  const Eigen::Vector3d tcp = Simulation(s).tcp_pose("arm").translation();
+  MoverSpec post;  // a mover that stays: it hangs in the air where it is put
+  post.name = "post";
+  post.shape = Shape::box(0.02, 0.02, 0.02);
+  post.waypoints = {tcp + Eigen::Vector3d(0.13, -1.0, 0.0)};  // beside the way, at the bar's end
+  s.movers = {post};
+  Simulation sim(s);
+  const CollisionScene& scene = sim.collision_scene();
+  const std::vector<Pose2> sideways{{0, 0, 0}, {0, -2.0, 0}};
+  // As path_clear asks: furniture (the floor) left out, so the first pass can rule bodies out.
+  const IgnoreSet movable = IgnoreSet().add(BodyCategory::Furniture);
+  const auto hit = scene.first_base_path_blocker(sideways, movable);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->body, "post");
+  EXPECT_NEAR(hit->pose.y, -1.0, 0.05);
+  EXPECT_FALSE(scene.first_base_path_blocker(sideways, IgnoreSet(movable).add("bar")))
+      << "without the bar in the hand, the arm ends short of the post";
+}
+
 TEST(CollisionScene, AHeldObjectMovesWithTheArmInRobotQueries) {
   SceneSpec s = robot_scene();
   s.robot.arm_start = {{"arm", {0.0, -0.3, 0.6, 0.0}}};
