@@ -228,8 +228,16 @@ class RobotModelBuilder {
       if (l == arm.tcp_link) arm.tcp_slot = static_cast<int>(arm.links.size());
       arm.links.push_back(l);
     }
-    for (int l = arm.tcp_link; l != first; l = out_.links_[l].parent)
-      arm.reach += out_.links_[l].joint_origin.translation().norm();
+    arm.reach = chain_length(arm, first);
+  }
+
+  // The sum of the link offsets from link `top` down the arm to its TCP: no joint positions
+  // put the TCP farther than that from `top`'s frame.
+  double chain_length(const ArmModel& arm, int top) const {
+    double length = 0.0;
+    for (int l = arm.tcp_link; l != top; l = out_.links_[l].parent)
+      length += out_.links_[l].joint_origin.translation().norm();
+    return length;
   }
 
   bool is_below(int l, int ancestor) const {
@@ -267,9 +275,7 @@ class RobotModelBuilder {
         }
       }
       arm.workspace_centre = centre.translation();
-      arm.workspace_radius = 0.0;
-      for (int l = arm.tcp_link; l != centre_link; l = out_.links_[l].parent)
-        arm.workspace_radius += out_.links_[l].joint_origin.translation().norm();
+      arm.workspace_radius = chain_length(arm, centre_link);
     }
   }
 
