@@ -5,7 +5,10 @@
 // wall time. The result lines go to OUT/scaling.jsonl (`pabt summarize` plots them).
 //
 //   pabt_scaling_bench [--objects 1,2,5,10,20,50] [--seeds 1..3] [--executive both]
-//                      [--jobs 2] [--timeout 900] [--out DIR]
+//                      [--row-length K] [--jobs 2] [--timeout 900] [--out DIR]
+//
+// --row-length K keeps every row (and so each cube's carry and its bin's crowding) the same at
+// every N; without it the rows make a square grid and grow with N.
 //
 // Figures and the command used for them: bench/README.md, "Measuring the claim".
 
@@ -35,6 +38,7 @@ struct Args {
   std::vector<int> objects = {1, 2, 5, 10, 20, 50};
   std::string seeds = "1..3";
   std::string executive = "both";
+  int row_length = 0;  // 0: a square grid
   std::size_t jobs = std::max(1u, std::thread::hardware_concurrency());
   double timeout = 900.0;
   std::string out = "scaling";
@@ -66,6 +70,9 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", a.seeds, "Seeds A..B of every N");
   app.add_option("--executive", a.executive, "pabt, replan or both")
       ->check(CLI::IsMember({"pabt", "replan", "both"}));
+  app.add_option("--row-length", a.row_length,
+                 "Cubes per row and bin at every N (default: a square grid, rows grow with N)")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--jobs,-j", a.jobs, "Runs at once");
   app.add_option("--timeout", a.timeout, "Wall-clock limit of one run, seconds");
   app.add_option("--out", a.out, "Folder for the generated files and scaling.jsonl");
@@ -80,6 +87,7 @@ int main(int argc, char** argv) {
     for (const int n : a.objects) {
       pabt::generate::RearrangementOptions o;
       o.objects = n;
+      o.row_length = a.row_length;
       o.urdf = std::string(PABT_SOURCE_DIR) + "/scenarios/robots/single_arm.urdf";
       const fs::path file = fs::path(a.out) / (scenario_name(n) + ".yaml");
       std::ofstream(file) << pabt::generate::rearrangement_yaml(o);

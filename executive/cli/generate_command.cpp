@@ -13,6 +13,7 @@ struct GenerateArgs {
   int objects = 1;
   std::uint64_t seed = 1;
   bool no_mover = false;
+  int row_length = 0;
   std::string urdf;
   std::string out;
 };
@@ -30,6 +31,7 @@ int generate(const GenerateArgs& a) {
   o.objects = a.objects;
   o.seed = a.seed;
   o.mover = !a.no_mover;
+  o.row_length = a.row_length;
   o.urdf = a.urdf.empty() ? default_urdf() : a.urdf;
   const std::string yaml = generate::rearrangement_yaml(o);
   if (a.out.empty()) {
@@ -61,6 +63,10 @@ void add_generate_command(CLI::App& app, int& exit_code) {
                   "The file's seed: (start poses and the mover's speed are "
                   "random ranges drawn from it)");
   cmd->add_flag("--no-mover", a->no_mover, "Leave the cleaning robot out");
+  cmd->add_option("--row-length", a->row_length,
+                  "Cubes per row and bin, the same at every N (default: a square grid, whose "
+                  "rows grow with N)")
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--urdf", a->urdf,
                   "The robot's URDF as the file names it (default: this source tree's "
                   "scenarios/robots/single_arm.urdf, absolute)");

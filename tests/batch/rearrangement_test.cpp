@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "executive/executive.hpp"
 #include "executive/scenario_loader.hpp"
@@ -42,6 +43,32 @@ TEST(Rearrangement, EverySizeOfTheStudyLoads) {
     }
   }
   EXPECT_THROW(rearrangement_yaml({0, 1, true, kUrdf}), std::invalid_argument);
+}
+
+// With a fixed row length only the number of rows grows: every cube stands within the same
+// five columns, every bin receives at most five cubes, and the room is as wide at N = 50 as
+// at N = 10, so the drive from a cube to its bin does not grow with N.
+TEST(Rearrangement, AFixedRowLengthKeepsEveryRowAsLongAtEveryN) {
+  RearrangementOptions ten{10, 1, true, kUrdf, 5};
+  RearrangementOptions fifty{50, 1, true, kUrdf, 5};
+  const executive::Scenario a = load(ten);
+  const executive::Scenario b = load(fifty);
+  EXPECT_EQ(a.world.regions.size(), 2u);
+  EXPECT_EQ(b.world.regions.size(), 10u);
+  EXPECT_EQ(a.world.physics.floor_min.x(), b.world.physics.floor_min.x());
+  EXPECT_EQ(a.world.physics.floor_max.x(), b.world.physics.floor_max.x());
+  EXPECT_GT(b.world.physics.floor_max.y(), a.world.physics.floor_max.y());
+  std::map<std::string, int> cubes_per_bin;
+  for (const auto& goal : b.goals)
+    ++cubes_per_bin[goal.literal.args.at(1)];
+  EXPECT_EQ(cubes_per_bin.size(), 10u);
+  for (const auto& [bin, count] : cubes_per_bin)
+    EXPECT_EQ(count, 5) << bin;
+  // The default square grid widens instead: 8 columns at N = 50.
+  const executive::Scenario grid = load({50, 1, true, kUrdf});
+  EXPECT_GT(grid.world.physics.floor_max.x(), b.world.physics.floor_max.x());
+  EXPECT_EQ(grid.world.regions.size(), 7u);
+  EXPECT_THROW(rearrangement_yaml({5, 1, true, kUrdf, -1}), std::invalid_argument);
 }
 
 TEST(Rearrangement, StartPositionsComeFromTheSeed) {

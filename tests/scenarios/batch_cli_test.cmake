@@ -217,6 +217,12 @@ pabt_expect(0 ARGS validate ${WORK}/rearrangement_5.yaml OUT_MATCH "rearrangemen
 pabt_expect(0 ARGS generate rearrangement --objects 2 --no-mover STDOUT ${WORK}/rearrangement_2.yaml)
 pabt_expect(0 ARGS validate ${WORK}/rearrangement_2.yaml)
 pabt_expect(2 ARGS generate rearrangement --objects 0)
+# Rows of a fixed length: 12 cubes in rows of 5 are 3 rows, so 3 bins.
+pabt_expect(0 ARGS generate rearrangement --objects 12 --row-length 5
+            OUT_MATCH "--row-length 5.*12 cubes in 3 rows.*name: bin_3")
+pabt_expect(0 ARGS generate rearrangement --objects 12 --row-length 5 -o ${WORK}/rows_12.yaml)
+pabt_expect(0 ARGS validate ${WORK}/rows_12.yaml)
+pabt_expect(2 ARGS generate rearrangement --objects 12 --row-length 0)
 
 foreach(sub batch summarize generate)
   pabt_expect(0 ARGS ${sub} --help OUT_MATCH "Usage|usage|Options|OPTIONS")
