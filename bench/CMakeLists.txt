@@ -21,3 +21,10 @@ target_link_libraries(pabt_scaling_bench PRIVATE pabt_batch pabt_generate CLI11:
 target_compile_definitions(pabt_scaling_bench PRIVATE PABT_SOURCE_DIR="${PABT_SOURCE_ROOT}"
                            PABT_PROGRAM="$<TARGET_FILE:pabt>")
 add_dependencies(pabt_scaling_bench pabt)
+
+if(PABT_BUILD_TESTS)
+  add_test(NAME bench.scaling_smoke
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:pabt_scaling_bench>
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/scaling_smoke -P ${CMAKE_CURRENT_SOURCE_DIR}/scaling_bench_smoke.cmake)
+  set_tests_properties(bench.scaling_smoke PROPERTIES LABELS scenario TIMEOUT 300)
+endif()

@@ -1,8 +1,9 @@
 // The scaling study: generated rearrangements with N objects and a mover (pabt generate
 // rearrangement), run by both executives over a few seeds, one child process per run (the
 // batch runner of `pabt batch`). Prints a table per N and executive: success, tree size,
-// expansions, complete plans, planning CPU (also per object, and the exponent of its growth),
-// wall time. The result lines go to OUT/scaling.jsonl (`pabt summarize` plots them).
+// expansions, complete plans, planning CPU (also per object, per added object and per
+// expansion, and the exponent of its growth), wall time. The result lines go to
+// OUT/scaling.jsonl (`pabt summarize` plots them).
 //
 //   pabt_scaling_bench [--objects 1,2,5,10,20,50] [--seeds 1..3] [--executive both]
 //                      [--row-length K] [--jobs 2] [--timeout 900] [--out DIR]
@@ -127,6 +128,7 @@ int main(int argc, char** argv) {
                                   {"planning CPU med (s)"},
                                   {"per object (ms)"},
                                   {"per added object (ms)"},
+                                  {"per expansion med (ms)"},
                                   {"planner CPU med (s)"},
                                   {"per object (ms)"},
                                   {"sim time med (s)"},
@@ -166,6 +168,14 @@ int main(int argc, char** argv) {
         std::optional<double> per_added;
         if (all_succeeded && cpu && previous_n > 0 && n > previous_n)
           per_added = 1000.0 * (*cpu - previous_cpu) / (n - previous_n);
+        // The planning CPU per expansion of each run that expanded anything. PA-BT's is nearly
+        // all sampling and motion planning, so it says how hard each object's task is: flat
+        // when only the number of objects grows.
+        std::vector<double> per_expansion;
+        for (const auto& r : runs) {
+          if (r.has_report && r.expansions > 0)
+            per_expansion.push_back(1000.0 * r.planning_cpu_seconds / double(r.expansions));
+        }
         previous_n = all_succeeded && cpu ? n : 0;
         previous_cpu = cpu.value_or(0.0);
         table.add_row(
@@ -181,7 +191,8 @@ int main(int argc, char** argv) {
                                values(runs, [](const auto& r) { return double(r.full_plans); })),
                            0),
              format_number(cpu, 3), format_number(per_object(cpu), 1), format_number(per_added, 1),
-             format_number(planner_cpu, 3), format_number(per_object(planner_cpu), 1),
+             format_number(pabt::batch::median(per_expansion), 1), format_number(planner_cpu, 3),
+             format_number(per_object(planner_cpu), 1),
              format_number(
                  pabt::batch::median(values(runs, [](const auto& r) { return r.sim_time; })), 0),
              format_number(
