@@ -8,7 +8,8 @@ function(run_bench objects executive)
                           -j 2 --markdown ${ARGN} --out "${WORK}"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "pabt_scaling_bench ${ARGN}: exit ${rc}\nstdout: ${out}\nstderr: ${err}")
+    message(FATAL_ERROR "pabt_scaling_bench --objects ${objects} --executive ${executive} ${ARGN}: "
+                        "exit ${rc}\nstdout: ${out}\nstderr: ${err}")
   endif()
   set(OUT "${out}" PARENT_SCOPE)
 endfunction()

@@ -17,11 +17,14 @@ namespace fs = std::filesystem;
 
 const std::string kUrdf = std::string(PABT_SOURCE_DIR) + "/scenarios/robots/single_arm.urdf";
 
-// Loads the generated text as `pabt` does: goals checked against the domain's predicates.
+// Loads the generated text as `pabt` does: goals checked against the domain's predicates. The
+// file's name tells every option apart: CTest runs the test cases in parallel processes.
 executive::Scenario load(const RearrangementOptions& o) {
   const fs::path file =
-      fs::temp_directory_path() / ("pabt_rearrangement_" + std::to_string(o.objects) + "_" +
-                                   std::to_string(o.seed) + (o.mover ? "" : "_still") + ".yaml");
+      fs::temp_directory_path() /
+      ("pabt_rearrangement_" + std::to_string(o.objects) + "_" + std::to_string(o.seed) +
+       (o.mover ? "" : "_still") +
+       (o.row_length > 0 ? "_rows" + std::to_string(o.row_length) : "") + ".yaml");
   std::ofstream(file) << rearrangement_yaml(o);
   executive::LoadOptions options;
   for (const auto& p : planner::manipulation::manipulation_vocabulary())
