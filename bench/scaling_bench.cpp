@@ -131,10 +131,15 @@ int main(int argc, char** argv) {
                                   {"per expansion med (ms)"},
                                   {"planner CPU med (s)"},
                                   {"per object (ms)"},
+                                  {"checks med"},
+                                  {"checks per object"},
+                                  {"IK solves per object"},
                                   {"sim time med (s)"},
                                   {"wall med (s)"}});
     // Per executive: (N, median planning CPU) and (N, median planner CPU).
-    std::map<std::string, std::vector<std::pair<int, double>>> cpu_by_n, planner_cpu_by_n;
+    // And (N, median collision checks of all planning): the same growth, counted.
+    std::map<std::string, std::vector<std::pair<int, double>>> cpu_by_n, planner_cpu_by_n,
+        checks_by_n;
     for (const std::string& e : pabt::batch::executives_for(a.executive)) {
       // The previous N and its median planning CPU; 0 when its runs did not all succeed.
       int previous_n = 0;
@@ -159,6 +164,16 @@ int main(int argc, char** argv) {
         if (all_succeeded && cpu && *cpu > 0) cpu_by_n[e].emplace_back(n, *cpu);
         if (all_succeeded && planner_cpu && *planner_cpu > 0)
           planner_cpu_by_n[e].emplace_back(n, *planner_cpu);
+        // Collision checks and IK solves of all planning: the work behind the CPU time, which a
+        // seed repeats exactly on any machine, so their growth reads without timing noise.
+        const auto checks = pabt::batch::median(
+            values(runs, [](const auto& r) { return double(r.planning_collision_checks); }));
+        const auto ik_solves = pabt::batch::median(
+            values(runs, [](const auto& r) { return double(r.planning_ik_solves); }));
+        if (all_succeeded && checks && *checks > 0) checks_by_n[e].emplace_back(n, *checks);
+        const auto count_per_object = [n](const std::optional<double>& v) {
+          return v ? std::optional<double>(*v / n) : std::optional<double>();
+        };
         const auto per_object = [n](const std::optional<double>& v) {
           return v ? std::optional<double>(1000.0 * *v / n) : std::optional<double>();
         };
@@ -192,7 +207,9 @@ int main(int argc, char** argv) {
                            0),
              format_number(cpu, 3), format_number(per_object(cpu), 1), format_number(per_added, 1),
              format_number(pabt::batch::median(per_expansion), 1), format_number(planner_cpu, 3),
-             format_number(per_object(planner_cpu), 1),
+             format_number(per_object(planner_cpu), 1), format_number(checks, 0),
+             format_number(count_per_object(checks), 0),
+             format_number(count_per_object(ik_solves), 0),
              format_number(
                  pabt::batch::median(values(runs, [](const auto& r) { return r.sim_time; })), 0),
              format_number(
@@ -213,14 +230,22 @@ int main(int argc, char** argv) {
       const double k = double(points.size());
       return (k * sxy - sx * sy) / (k * sxx - sx * sx);
     };
-    for (const auto& [name, series] :
-         {std::pair{"planning CPU", &cpu_by_n}, std::pair{"planner CPU", &planner_cpu_by_n}}) {
-      for (const auto& [e, points] : *series) {
+    struct Series {
+      const char* name;
+      const std::map<std::string, std::vector<std::pair<int, double>>>* points_by_executive;
+      const char* value_format;  // how one median reads
+    };
+    for (const Series& series : {Series{"planning CPU", &cpu_by_n, "%.3f s"},
+                                 Series{"planner CPU", &planner_cpu_by_n, "%.3f s"},
+                                 Series{"collision checks", &checks_by_n, "%.0f"}}) {
+      for (const auto& [e, points] : *series.points_by_executive) {
         if (points.size() < 2) continue;
-        std::printf(
-            "%s, %s: grows as N^%.2f (least squares over N = %d..%d; median %.3f s to %.3f s)",
-            e.c_str(), name, exponent(points), points.front().first, points.back().first,
-            points.front().second, points.back().second);
+        std::printf("%s, %s: grows as N^%.2f (least squares over N = %d..%d; median ", e.c_str(),
+                    series.name, exponent(points), points.front().first, points.back().first);
+        std::printf(series.value_format, points.front().second);
+        std::printf(" to ");
+        std::printf(series.value_format, points.back().second);
+        std::printf(")");
         // The smallest N is the one most unlike the rest (one object: nothing else on its
         // routes), and a log-log fit weighs it as much as all the large N together.
         if (points.size() >= 3) {

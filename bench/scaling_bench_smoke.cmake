@@ -26,6 +26,9 @@ expect_match("${OUT}" "per added object \\(ms\\) \\| per expansion med \\(ms\\)"
 expect_match("${OUT}" "\\| 1 \\| pabt \\| 1 \\| 1/1 \\| 0 \\|.*\\| 2 \\| pabt \\| 1 \\| 1/1 \\| 0 \\|")
 expect_match("${OUT}" "\\| 1 \\| replan \\| 1 \\| 1/1 \\| 0 \\|.*\\| 2 \\| replan \\| 1 \\| 1/1 \\| 0 \\|")
 expect_match("${OUT}" "pabt, planning CPU: grows as N\\^[0-9.]+ \\(least squares over N = 1\\.\\.2")
+# The counted work: collision checks (a positive count per object) and their growth.
+expect_match("${OUT}" "\\| checks med \\| checks per object \\| IK solves per object \\|")
+expect_match("${OUT}" "pabt, collision checks: grows as N\\^[0-9.]+ \\(least squares over N = 1\\.\\.2; median [1-9][0-9]* to [1-9][0-9]*\\)")
 file(STRINGS "${WORK}/scaling.jsonl" lines)
 list(LENGTH lines count)
 if(NOT count EQUAL 4)

@@ -173,7 +173,10 @@ bool ReplanStrategy::replan(std::optional<Outcome>& outcome) {
   }
 
   const double motion_before = run_.ctx.stats().planning_cpu_seconds;
-  const planner::SequencePlan plan = planner_.plan(goals);
+  const planner::SequencePlan plan = [&] {
+    const planner::manipulation::ManipulationContext::PlanningScope planning(run_.ctx);
+    return planner_.plan(goals);
+  }();
   motion_cpu_in_search_ += run_.ctx.stats().planning_cpu_seconds - motion_before;
   stats_.expansions += plan.instantiations;
   stats_.cpu_seconds += plan.cpu_seconds;

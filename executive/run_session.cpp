@@ -143,15 +143,22 @@ RunReport RunSession::run() {
     return ctx.stats().planning_cpu_seconds - strategy.motion_cpu_in_planning();
   };
   double planner_cpu_before = 0.0, action_cpu_before = 0.0;
+  std::size_t checks_before = 0, ik_before = 0;
   const auto log_planning_cpu = [&] {
     const double planner_now = strategy.planner_cpu_seconds();
     const double action_now = action_motion_cpu();
-    if (planner_now > planner_cpu_before || action_now > action_cpu_before) {
-      report.planning_cpu_steps.push_back(
-          {sim.time(), planner_now - planner_cpu_before, action_now - action_cpu_before});
+    const std::size_t checks_now = ctx.stats().planning_collision_checks;
+    const std::size_t ik_now = ctx.stats().planning_ik_solves;
+    if (planner_now > planner_cpu_before || action_now > action_cpu_before ||
+        checks_now > checks_before || ik_now > ik_before) {
+      report.planning_cpu_steps.push_back({sim.time(), planner_now - planner_cpu_before,
+                                           action_now - action_cpu_before,
+                                           checks_now - checks_before, ik_now - ik_before});
     }
     planner_cpu_before = planner_now;
     action_cpu_before = action_now;
+    checks_before = checks_now;
+    ik_before = ik_now;
   };
   while (!outcome) {
     for (const world::Report& r : sim.drain_reports())

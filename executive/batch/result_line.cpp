@@ -50,6 +50,8 @@ void count_after(const Json& report, Disturbance& d) {
     const double planner = field<double>(s, "planner_seconds");
     d.planner_cpu_after += planner;
     d.planning_cpu_after += planner + field<double>(s, "action_motion_seconds");
+    d.collision_checks_after += field<std::size_t>(s, "collision_checks");
+    d.ik_solves_after += field<std::size_t>(s, "ik_solves");
   }
 }
 
@@ -99,6 +101,8 @@ ResultLine result_from_report(const Job& job, const std::string& report_json,
   if (const auto m = r.find("motion"); m != r.end() && m->is_object()) {
     line.motion_plans = field<std::size_t>(*m, "base_plans") + field<std::size_t>(*m, "arm_plans");
     line.motion_cpu_seconds = field<double>(*m, "cpu_seconds");
+    line.planning_collision_checks = field<std::size_t>(*m, "planning_collision_checks");
+    line.planning_ik_solves = field<std::size_t>(*m, "planning_ik_solves");
   }
   if (const auto u = r.find("unachievable"); u != r.end() && u->is_object()) {
     line.unachievable_condition = field<std::string>(*u, "condition");
@@ -153,6 +157,8 @@ std::string to_json_line(const ResultLine& l) {
   j["planner_cpu_seconds"] = nullable(r, l.planner_cpu_seconds);
   j["motion_plans"] = nullable(r, l.motion_plans);
   j["motion_cpu_seconds"] = nullable(r, l.motion_cpu_seconds);
+  j["planning_collision_checks"] = nullable(r, l.planning_collision_checks);
+  j["planning_ik_solves"] = nullable(r, l.planning_ik_solves);
   j["halts"] = nullable(r, l.halts);
   j["tree_nodes"] = nullable(r, l.tree_nodes);
   j["conflicts"] = nullable(r, l.conflicts);
@@ -166,7 +172,9 @@ std::string to_json_line(const ResultLine& l) {
                   {"expansions_after", d.expansions_after},
                   {"expanded_after", d.expanded_after},
                   {"planner_cpu_after", d.planner_cpu_after},
-                  {"planning_cpu_after", d.planning_cpu_after}});
+                  {"planning_cpu_after", d.planning_cpu_after},
+                  {"collision_checks_after", d.collision_checks_after},
+                  {"ik_solves_after", d.ik_solves_after}});
   }
   // The first and the last disturbance again, flat, for one-line queries.
   const Disturbance* first = l.first_disturbance();
@@ -180,6 +188,8 @@ std::string to_json_line(const ResultLine& l) {
   j["expansions_after_last_disturbance"] = flat(last, &Disturbance::expansions_after);
   j["planner_cpu_after_first_disturbance"] = flat(first, &Disturbance::planner_cpu_after);
   j["planning_cpu_after_first_disturbance"] = flat(first, &Disturbance::planning_cpu_after);
+  j["collision_checks_after_first_disturbance"] = flat(first, &Disturbance::collision_checks_after);
+  j["ik_solves_after_first_disturbance"] = flat(first, &Disturbance::ik_solves_after);
   return j.dump();
 }
 
@@ -211,6 +221,8 @@ ResultLine parse_result_line(const std::string& text) {
     l.planner_cpu_seconds = field<double>(j, "planner_cpu_seconds");
     l.motion_plans = field<std::size_t>(j, "motion_plans");
     l.motion_cpu_seconds = field<double>(j, "motion_cpu_seconds");
+    l.planning_collision_checks = field<std::size_t>(j, "planning_collision_checks");
+    l.planning_ik_solves = field<std::size_t>(j, "planning_ik_solves");
     l.halts = field<std::size_t>(j, "halts");
     l.tree_nodes = field<std::size_t>(j, "tree_nodes");
     l.conflicts = field<std::size_t>(j, "conflicts");
@@ -220,7 +232,9 @@ ResultLine parse_result_line(const std::string& text) {
           {field<std::string>(d, "name"), field<std::string>(d, "type"), field<double>(d, "t"),
            field<std::size_t>(d, "planner_calls_after"), field<std::size_t>(d, "expansions_after"),
            d.value("expanded_after", std::vector<std::string>{}),
-           field<double>(d, "planner_cpu_after"), field<double>(d, "planning_cpu_after")});
+           field<double>(d, "planner_cpu_after"), field<double>(d, "planning_cpu_after"),
+           field<std::size_t>(d, "collision_checks_after"),
+           field<std::size_t>(d, "ik_solves_after")});
     }
     return l;
   } catch (const nlohmann::json::exception& e) {

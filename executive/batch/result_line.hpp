@@ -31,6 +31,9 @@ struct Disturbance {
   /// planning (the planner's and the motion queries of the actions started).
   double planner_cpu_after = 0.0;
   double planning_cpu_after = 0.0;
+  /// The geometric queries of all planning at or after `time` (see `planning_collision_checks`).
+  std::size_t collision_checks_after = 0;
+  std::size_t ik_solves_after = 0;
 };
 
 struct ResultLine {
@@ -61,6 +64,11 @@ struct ResultLine {
   double planner_cpu_seconds = 0.0;
   std::size_t motion_plans = 0;
   double motion_cpu_seconds = 0.0;
+  /// The geometric queries of all planning (robot configurations checked against the world,
+  /// IK solves): the planning work of `planning_cpu_seconds`, counted, so that the same seed
+  /// gives the same figure on any machine.
+  std::size_t planning_collision_checks = 0;
+  std::size_t planning_ik_solves = 0;
   std::size_t halts = 0;
   std::size_t tree_nodes = 0;
   std::size_t conflicts = 0;

@@ -61,6 +61,8 @@ void add_disturbances(GroupSummary& g, const ResultLine& l) {
   if (const Disturbance* first = l.first_disturbance()) {
     g.planner_cpu_after_first_disturbance.push_back(first->planner_cpu_after);
     g.cpu_after_first_disturbance.push_back(first->planning_cpu_after);
+    g.checks_after_first_disturbance.push_back(double(first->collision_checks_after));
+    g.ik_after_first_disturbance.push_back(double(first->ik_solves_after));
   }
 }
 
@@ -92,6 +94,9 @@ void finish(GroupSummary& g) {
   g.wall_median = median(g.wall);
   g.planner_cpu_after_first_disturbance_median = median(g.planner_cpu_after_first_disturbance);
   g.cpu_after_first_disturbance_median = median(g.cpu_after_first_disturbance);
+  g.collision_checks_median = median(g.collision_checks);
+  g.checks_after_first_disturbance_median = median(g.checks_after_first_disturbance);
+  g.ik_after_first_disturbance_median = median(g.ik_after_first_disturbance);
 }
 
 }  // namespace
@@ -141,6 +146,7 @@ Summary summarize(std::vector<ResultLine> lines) {
     g.expansions.push_back(double(l.expansions));
     g.full_plans.push_back(double(l.full_plans));
     g.wall.push_back(l.wall_seconds);
+    g.collision_checks.push_back(double(l.planning_collision_checks));
     add_disturbances(g, l);
   }
   for (auto& [key, g] : groups) {
@@ -254,6 +260,9 @@ void print_summary(const Summary& s, std::ostream& out, bool markdown) {
                      {"CPU med pabt / replan"},
                      {"planner CPU after 1st disturbance med pabt / replan"},
                      {"CPU after 1st disturbance med pabt / replan"},
+                     {"checks med pabt / replan"},
+                     {"checks after 1st disturbance med pabt / replan"},
+                     {"IK solves after 1st disturbance med pabt / replan"},
                      {"full plans med replan"}});
   bool any = false;
   std::set<std::string> scenarios;
@@ -273,12 +282,18 @@ void print_summary(const Summary& s, std::ostream& out, bool markdown) {
                  r->planner_cpu_after_first_disturbance_median);
     const std::optional<double> ratio_after =
         ratio_of(p->cpu_after_first_disturbance_median, r->cpu_after_first_disturbance_median);
+    const auto times = [](const std::optional<double>& v) {
+      return v ? format_number(v, 2) + "×" : "-";
+    };
     compare.add_row({name, percent(p->successes, p->runs), percent(r->successes, r->runs),
                      std::to_string(r->errors) + "/" + std::to_string(r->runs),
-                     p->success_rate() >= r->success_rate() ? "yes" : "NO",
-                     ratio ? format_number(ratio, 2) + "×" : "-",
-                     planner_ratio_after ? format_number(planner_ratio_after, 2) + "×" : "-",
-                     ratio_after ? format_number(ratio_after, 2) + "×" : "-",
+                     p->success_rate() >= r->success_rate() ? "yes" : "NO", times(ratio),
+                     times(planner_ratio_after), times(ratio_after),
+                     times(ratio_of(p->collision_checks_median, r->collision_checks_median)),
+                     times(ratio_of(p->checks_after_first_disturbance_median,
+                                    r->checks_after_first_disturbance_median)),
+                     times(ratio_of(p->ik_after_first_disturbance_median,
+                                    r->ik_after_first_disturbance_median)),
                      format_number(r->full_plans_median, 1)});
   }
   if (any) {

@@ -143,6 +143,7 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
   const auto& floor = sim_.spec().physics;
   const PlanarBounds bounds{floor.floor_min, floor.floor_max};
   Stopwatch sw;
+  const PlanningScope planning(*this);
   std::optional<Route> route;
   // The bodies in `ignore` (the place's object or furniture) may touch the base only near an
   // end of the route that already touches them (it starts next to what it just reached for, or
@@ -265,6 +266,7 @@ std::optional<std::vector<double>> ManipulationContext::solve_ik(std::size_t arm
   options.max_restarts = 8;
   options.rng_seed = params_.seed;
   ++stats_.ik_queries;
+  if (planning_depth_ > 0) ++stats_.planning_ik_solves;
   IkResult r = planner::solve_ik(fk, limits_of(model.arm(arm)), target, options);
   if (!r.success) return std::nullopt;
   return std::move(r.q);
@@ -543,6 +545,7 @@ std::vector<world::Pose2> ManipulationContext::sample_base_poses(std::size_t arm
   options.count = count;
   options.max_tries = static_cast<std::size_t>(params_.base_pose_tries);
   Stopwatch sw;
+  const PlanningScope planning(*this);
   // The search for a pose from which both families reach gets a third of the tries: when it
   // finds none in those, there is seldom one (a can too low for side grasps), and each of its
   // tries costs two grasp tests.
@@ -572,9 +575,15 @@ bool ManipulationContext::arm_config_free(std::size_t arm, const world::Pose2& b
 }
 
 bool ManipulationContext::robot_free(const world::Pose2& base, const world::ArmJoints& q,
-                                     const world::IgnoreSet& ignore) const {
+                                     const world::IgnoreSet& ignore) {
+  if (planning_depth_ > 0) ++stats_.planning_collision_checks;
   // Held objects move with their grippers in this query (world/collision_scene.hpp).
   return sim_.collision_scene().robot_config_free(base, q, ignore);
+}
+
+bool ManipulationContext::base_pose_free(const world::Pose2& pose, const world::IgnoreSet& ignore) {
+  if (planning_depth_ > 0) ++stats_.planning_collision_checks;
+  return sim_.collision_scene().base_pose_free(pose, ignore);
 }
 
 std::vector<std::vector<double>> ManipulationContext::arm_path(std::size_t arm,
@@ -603,6 +612,7 @@ std::vector<std::vector<double>> ManipulationContext::arm_path(std::size_t arm,
             std::vector<double>(to.begin(), to.end())};
   }
   Stopwatch sw;
+  const PlanningScope planning(*this);
   PlanOptions options;
   options.time_budget = params_.motion_time_budget;
   options.seed = next_query_seed();

@@ -40,6 +40,12 @@ struct MotionStats {
   std::size_t failed_plans = 0;
   std::size_t ik_queries = 0;
   double planning_cpu_seconds = 0.0;
+  /// The geometric queries made while planning (inside a `PlanningScope`: refinements, plan
+  /// searches, and the motion queries actions make as they start): robot configurations
+  /// checked against the world, and IK solves. Unlike CPU time they are the same on every run
+  /// of a seed, so growth and ratios read from them without a machine's noise.
+  std::size_t planning_collision_checks = 0;
+  std::size_t planning_ik_solves = 0;
 };
 
 /// An arm configuration that reaches a target, with the pre-target configuration the arm comes
@@ -73,6 +79,22 @@ class ManipulationContext {
   PlaceRegistry& places() { return places_; }
   MotionStats& stats() { return stats_; }
   const MotionStats& stats() const { return stats_; }
+
+  /// While one lives, the context's collision checks and IK solves count as planning work
+  /// (`MotionStats::planning_collision_checks`, `planning_ik_solves`). Scopes nest: a
+  /// refinement's scope and the motion queries inside it count each query once. What is
+  /// queried outside every scope (conditions ticked, actions checking as they run) is not
+  /// planning, as it is not in the planning CPU time either.
+  class PlanningScope {
+   public:
+    explicit PlanningScope(ManipulationContext& ctx) : ctx_(ctx) { ++ctx_.planning_depth_; }
+    ~PlanningScope() { --ctx_.planning_depth_; }
+    PlanningScope(const PlanningScope&) = delete;
+    PlanningScope& operator=(const PlanningScope&) = delete;
+
+   private:
+    ManipulationContext& ctx_;
+  };
 
   std::optional<std::size_t> arm_index(std::string_view arm) const;
   /// The arm configuration the robot travels in (its start configuration).
@@ -167,7 +189,9 @@ class ManipulationContext {
                        const world::IgnoreSet& ignore);
   /// The robot at `base` with joints `q` hits nothing apart from `ignore` (and what it holds).
   bool robot_free(const world::Pose2& base, const world::ArmJoints& q,
-                  const world::IgnoreSet& ignore) const;
+                  const world::IgnoreSet& ignore);
+  /// The base alone at `pose` hits nothing apart from `ignore`.
+  bool base_pose_free(const world::Pose2& pose, const world::IgnoreSet& ignore);
   /// Joint-space path from `from` to `to` for `arm` at the current base: the straight line
   /// when it is free, else an OMPL plan; empty when neither works, with `why_not` saying
   /// what is in the way.
@@ -204,6 +228,7 @@ class ManipulationContext {
   std::map<std::string, std::vector<PoseFailures>, std::less<>> failures_by_pose_;
   world::ArmJoints travel_joints_;
   MotionStats stats_;
+  int planning_depth_ = 0;  ///< open `PlanningScope`s
   std::uint32_t query_counter_ = 0;
 };
 

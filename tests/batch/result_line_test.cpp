@@ -14,7 +14,7 @@ const char* kReport = R"json({
   "full_plans": 0, "outcome": "goal_reached", "sim_time": 17.5, "wall_seconds": 0.4,
   "ticks": 176, "expansions": 4, "conflicts": 1, "planning_cpu_seconds": 0.012,
   "motion": {"base_plans": 2, "arm_plans": 3, "failed_plans": 0, "ik_queries": 9,
-             "cpu_seconds": 0.01},
+             "cpu_seconds": 0.01, "planning_collision_checks": 1750, "planning_ik_solves": 7},
   "halts": 12, "tree_nodes": 40, "something_new": [1, 2],
   "world_events": [
     {"t": 6.0, "type": "fault", "name": "cube_slips", "kind": "Slip", "description": "..."},
@@ -28,10 +28,14 @@ const char* kReport = R"json({
     {"t": 6.6, "cpu_seconds": 0.003, "kind": "resampled", "action": "PickSide(arm, cube)"}
   ],
   "planning_cpu_steps": [
-    {"t": 0.0, "planner_seconds": 0.001, "action_motion_seconds": 0.003},
-    {"t": 3.1, "planner_seconds": 0.002, "action_motion_seconds": 0.0},
-    {"t": 6.0, "planner_seconds": 0.001, "action_motion_seconds": 0.0005},
-    {"t": 6.6, "planner_seconds": 0.003, "action_motion_seconds": 0.0015}
+    {"t": 0.0, "planner_seconds": 0.001, "action_motion_seconds": 0.003,
+     "collision_checks": 1000, "ik_solves": 4},
+    {"t": 3.1, "planner_seconds": 0.002, "action_motion_seconds": 0.0,
+     "collision_checks": 400, "ik_solves": 1},
+    {"t": 6.0, "planner_seconds": 0.001, "action_motion_seconds": 0.0005,
+     "collision_checks": 300, "ik_solves": 2},
+    {"t": 6.6, "planner_seconds": 0.003, "action_motion_seconds": 0.0015,
+     "collision_checks": 50, "ik_solves": 0}
   ]
 })json";
 
@@ -80,8 +84,13 @@ TEST(ResultLine, FromAReport) {
   EXPECT_EQ(l.disturbances[0].expanded_after, std::vector<std::string>{"holding(arm, cube)"});
   EXPECT_DOUBLE_EQ(l.disturbances[0].planner_cpu_after, 0.004);
   EXPECT_DOUBLE_EQ(l.disturbances[0].planning_cpu_after, 0.006);
+  EXPECT_EQ(l.planning_collision_checks, 1750u);
+  EXPECT_EQ(l.planning_ik_solves, 7u);
+  EXPECT_EQ(l.disturbances[0].collision_checks_after, 350u);
+  EXPECT_EQ(l.disturbances[0].ik_solves_after, 2u);
   EXPECT_EQ(l.disturbances[1].planner_calls_after, 0u);
   EXPECT_DOUBLE_EQ(l.disturbances[1].planning_cpu_after, 0.0);
+  EXPECT_EQ(l.disturbances[1].collision_checks_after, 0u);
   EXPECT_EQ(l.first_disturbance()->name, "cube_slips");
   EXPECT_EQ(l.last_disturbance()->name, "late");
 }
@@ -130,6 +139,9 @@ TEST(ResultLine, RoundTripsThroughJson) {
   EXPECT_EQ(to_json_line(b), text);
   EXPECT_NE(text.find(R"("expansions_after_first_disturbance":1)"), std::string::npos) << text;
   EXPECT_NE(text.find(R"("planner_calls_after_last_disturbance":0)"), std::string::npos);
+  EXPECT_NE(text.find(R"("planning_collision_checks":1750)"), std::string::npos);
+  EXPECT_NE(text.find(R"("collision_checks_after_first_disturbance":350)"), std::string::npos);
+  EXPECT_NE(text.find(R"("ik_solves_after_first_disturbance":2)"), std::string::npos);
   EXPECT_NE(text.find(R"("error":null)"), std::string::npos);
 }
 
@@ -167,6 +179,9 @@ TEST(ResultLine, TimingFieldsAreTheMeasuredOnes) {
   EXPECT_NE(std::find(f.begin(), f.end(), "wall_seconds"), f.end());
   EXPECT_NE(std::find(f.begin(), f.end(), "planning_cpu_seconds"), f.end());
   EXPECT_EQ(std::find(f.begin(), f.end(), "sim_time"), f.end());
+  // The work counts repeat exactly: a re-run of a seed must match them.
+  EXPECT_EQ(std::find(f.begin(), f.end(), "planning_collision_checks"), f.end());
+  EXPECT_EQ(std::find(f.begin(), f.end(), "collision_checks_after_first_disturbance"), f.end());
 }
 
 }  // namespace

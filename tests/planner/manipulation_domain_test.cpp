@@ -149,6 +149,43 @@ TEST_F(DomainFixture, MoveToBindsABasePoseAndARouteThatPathClearChecks) {
   EXPECT_THAT(why, HasSubstr("no free base pose from which 'arm' reaches 'ball'"));
 }
 
+// Planning work is counted where planning CPU is timed: the motion queries of a binding, and
+// whatever an executive's scope wraps; a condition asked outside every scope is not planning.
+TEST_F(DomainFixture, GeometricQueriesCountAsPlanningWorkOnlyInsideAPlanningScope) {
+  const MotionStats& stats = ctx.stats();
+  sim.step(1);
+  ASSERT_TRUE(holds("reachable(arm, cube)"));  // IK and collision checks, outside any scope
+  EXPECT_GT(stats.ik_queries, 0u);
+  EXPECT_EQ(stats.planning_ik_solves, 0u);
+  EXPECT_EQ(stats.planning_collision_checks, 0u);
+
+  // A binding samples base poses (IK, checks) and plans a route (checks): planning work.
+  ASSERT_EQ(achievers("reachable(arm, puck)").size(), 1u);
+  const std::size_t checks = stats.planning_collision_checks;
+  const std::size_t ik = stats.planning_ik_solves;
+  EXPECT_GT(checks, 0u);
+  EXPECT_GT(ik, 0u);
+
+  // The executive's scope around a refinement and the context's own scopes inside it nest:
+  // each query counts once.
+  const world::Pose2 here = sim.base_pose();
+  {
+    const ManipulationContext::PlanningScope refinement(ctx);
+    EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));
+    EXPECT_EQ(stats.planning_collision_checks, checks + 1);
+    {
+      const ManipulationContext::PlanningScope motion_query(ctx);
+      EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));
+    }
+    EXPECT_EQ(stats.planning_collision_checks, checks + 2);
+    EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));  // the inner scope closed, not this one
+    EXPECT_EQ(stats.planning_collision_checks, checks + 3);
+  }
+  EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));  // every scope has closed
+  EXPECT_EQ(stats.planning_collision_checks, checks + 3);
+  EXPECT_EQ(stats.planning_ik_solves, ik);
+}
+
 // A route may touch the place's own object where it starts and ends, never on the way: one
 // that drove through the cube on the way to its far side would push the cube off before the
 // arm got to it.
