@@ -21,12 +21,14 @@ class PabtStrategy final : public Strategy {
   std::size_t expansions() const override { return planner_.stats().expansions; }
   double planner_cpu_seconds() const override { return planner_.stats().cpu_seconds; }
   double motion_cpu_in_planning() const override { return motion_cpu_in_refine_; }
+  planner::manipulation::PlanningWork planner_work() const override { return work_in_refine_; }
   void finish(RunReport& report) override { report.planner = planner_.stats(); }
 
  private:
   RunSession& run_;
   planner::PabtPlanner planner_;
   double motion_cpu_in_refine_ = 0.0;
+  planner::manipulation::PlanningWork work_in_refine_;
 };
 
 }  // namespace pabt::executive

@@ -71,6 +71,7 @@ class ReplanStrategy final : public Strategy {
   std::size_t expansions() const override { return stats_.expansions; }
   double planner_cpu_seconds() const override { return stats_.cpu_seconds; }
   double motion_cpu_in_planning() const override { return motion_cpu_in_search_; }
+  planner::manipulation::PlanningWork planner_work() const override { return work_in_search_; }
   void finish(RunReport& report) override;
 
  private:
@@ -113,6 +114,7 @@ class ReplanStrategy final : public Strategy {
   std::map<std::string, int> failures_;  // action instance name → failures so far
   planner::PlannerStats stats_;
   double motion_cpu_in_search_ = 0.0;
+  planner::manipulation::PlanningWork work_in_search_;
 };
 
 }  // namespace pabt::executive

@@ -56,15 +56,17 @@ std::string to_json(const RunReport& r) {
     cpu_steps.push_back({{"t", step.time},
                          {"planner_seconds", step.planner_seconds},
                          {"action_motion_seconds", step.action_motion_seconds},
-                         {"collision_checks", step.collision_checks},
-                         {"ik_solves", step.ik_solves}});
+                         {"planner_collision_checks", step.planner_work.collision_checks},
+                         {"planner_ik_solves", step.planner_work.ik_solves},
+                         {"action_collision_checks", step.action_motion_work.collision_checks},
+                         {"action_ik_solves", step.action_motion_work.ik_solves}});
   j["motion"] = {{"base_plans", r.motion.base_plans},
                  {"arm_plans", r.motion.arm_plans},
                  {"failed_plans", r.motion.failed_plans},
                  {"ik_queries", r.motion.ik_queries},
                  {"cpu_seconds", r.motion.planning_cpu_seconds},
-                 {"planning_collision_checks", r.motion.planning_collision_checks},
-                 {"planning_ik_solves", r.motion.planning_ik_solves}};
+                 {"planning_collision_checks", r.motion.planning_work.collision_checks},
+                 {"planning_ik_solves", r.motion.planning_work.ik_solves}};
   j["halts"] = r.halts;
   j["tree_nodes"] = r.tree_nodes;
   auto& actions = j["actions"] = nlohmann::ordered_json::array();

@@ -54,14 +54,14 @@ struct PlanRecord {
 /// The planning CPU one control step spent, at the simulated time of the step: the planner's
 /// (refinements or plan searches, their sampling and motion queries included) and the motion
 /// queries of the actions the step started (routes and arm paths, the same for every
-/// executive); and the geometric queries of all that planning, which, unlike the CPU time, a
-/// run of the same seed repeats exactly.
+/// executive); and the geometric queries of each part (`PlanningWork`), which, unlike CPU
+/// time, a run of the same seed repeats exactly.
 struct PlanningCpuStep {
   double time = 0.0;
   double planner_seconds = 0.0;
   double action_motion_seconds = 0.0;
-  std::size_t collision_checks = 0;
-  std::size_t ik_solves = 0;
+  planner::manipulation::PlanningWork planner_work;
+  planner::manipulation::PlanningWork action_motion_work;
 };
 
 /// What one run did: the outcome, the counts of the summary, and the logs the expectations

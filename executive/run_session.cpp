@@ -142,23 +142,27 @@ RunReport RunSession::run() {
   const auto action_motion_cpu = [&] {
     return ctx.stats().planning_cpu_seconds - strategy.motion_cpu_in_planning();
   };
+  // The same split of the planning work: the planner's, and what is left (the actions').
+  const auto action_motion_work = [&] {
+    return ctx.stats().planning_work - strategy.planner_work();
+  };
   double planner_cpu_before = 0.0, action_cpu_before = 0.0;
-  std::size_t checks_before = 0, ik_before = 0;
+  planner::manipulation::PlanningWork planner_work_before, action_work_before;
   const auto log_planning_cpu = [&] {
     const double planner_now = strategy.planner_cpu_seconds();
     const double action_now = action_motion_cpu();
-    const std::size_t checks_now = ctx.stats().planning_collision_checks;
-    const std::size_t ik_now = ctx.stats().planning_ik_solves;
+    const planner::manipulation::PlanningWork planner_work_now = strategy.planner_work();
+    const planner::manipulation::PlanningWork action_work_now = action_motion_work();
     if (planner_now > planner_cpu_before || action_now > action_cpu_before ||
-        checks_now > checks_before || ik_now > ik_before) {
-      report.planning_cpu_steps.push_back({sim.time(), planner_now - planner_cpu_before,
-                                           action_now - action_cpu_before,
-                                           checks_now - checks_before, ik_now - ik_before});
+        planner_work_now != planner_work_before || action_work_now != action_work_before) {
+      report.planning_cpu_steps.push_back(
+          {sim.time(), planner_now - planner_cpu_before, action_now - action_cpu_before,
+           planner_work_now - planner_work_before, action_work_now - action_work_before});
     }
     planner_cpu_before = planner_now;
     action_cpu_before = action_now;
-    checks_before = checks_now;
-    ik_before = ik_now;
+    planner_work_before = planner_work_now;
+    action_work_before = action_work_now;
   };
   while (!outcome) {
     for (const world::Report& r : sim.drain_reports())

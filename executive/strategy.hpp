@@ -45,6 +45,10 @@ class Strategy {
   /// actions spent.
   virtual double motion_cpu_in_planning() const = 0;
 
+  /// The geometric queries of the planner's refinements or plan searches so far: the part of
+  /// `MotionStats::planning_work` that `planner_cpu_seconds` timed.
+  virtual planner::manipulation::PlanningWork planner_work() const = 0;
+
   /// Writes what the strategy did into the report, at the end of the run.
   virtual void finish(RunReport& report) = 0;
 };

@@ -50,8 +50,12 @@ void count_after(const Json& report, Disturbance& d) {
     const double planner = field<double>(s, "planner_seconds");
     d.planner_cpu_after += planner;
     d.planning_cpu_after += planner + field<double>(s, "action_motion_seconds");
-    d.collision_checks_after += field<std::size_t>(s, "collision_checks");
-    d.ik_solves_after += field<std::size_t>(s, "ik_solves");
+    const auto planner_checks = field<std::size_t>(s, "planner_collision_checks");
+    const auto planner_ik = field<std::size_t>(s, "planner_ik_solves");
+    d.planner_checks_after += planner_checks;
+    d.planning_checks_after += planner_checks + field<std::size_t>(s, "action_collision_checks");
+    d.planner_ik_solves_after += planner_ik;
+    d.planning_ik_solves_after += planner_ik + field<std::size_t>(s, "action_ik_solves");
   }
 }
 
@@ -93,8 +97,11 @@ ResultLine result_from_report(const Job& job, const std::string& report_json,
   line.expansions = field<std::size_t>(r, "expansions");
   line.full_plans = field<std::size_t>(r, "full_plans");
   line.planning_cpu_seconds = field<double>(r, "planning_cpu_seconds");
-  for (const Json& s : array_field(r, "planning_cpu_steps"))
+  for (const Json& s : array_field(r, "planning_cpu_steps")) {
     line.planner_cpu_seconds += field<double>(s, "planner_seconds");
+    line.planner_collision_checks += field<std::size_t>(s, "planner_collision_checks");
+    line.planner_ik_solves += field<std::size_t>(s, "planner_ik_solves");
+  }
   line.halts = field<std::size_t>(r, "halts");
   line.tree_nodes = field<std::size_t>(r, "tree_nodes");
   line.conflicts = field<std::size_t>(r, "conflicts");
@@ -159,6 +166,8 @@ std::string to_json_line(const ResultLine& l) {
   j["motion_cpu_seconds"] = nullable(r, l.motion_cpu_seconds);
   j["planning_collision_checks"] = nullable(r, l.planning_collision_checks);
   j["planning_ik_solves"] = nullable(r, l.planning_ik_solves);
+  j["planner_collision_checks"] = nullable(r, l.planner_collision_checks);
+  j["planner_ik_solves"] = nullable(r, l.planner_ik_solves);
   j["halts"] = nullable(r, l.halts);
   j["tree_nodes"] = nullable(r, l.tree_nodes);
   j["conflicts"] = nullable(r, l.conflicts);
@@ -173,8 +182,10 @@ std::string to_json_line(const ResultLine& l) {
                   {"expanded_after", d.expanded_after},
                   {"planner_cpu_after", d.planner_cpu_after},
                   {"planning_cpu_after", d.planning_cpu_after},
-                  {"collision_checks_after", d.collision_checks_after},
-                  {"ik_solves_after", d.ik_solves_after}});
+                  {"planner_checks_after", d.planner_checks_after},
+                  {"planning_checks_after", d.planning_checks_after},
+                  {"planner_ik_solves_after", d.planner_ik_solves_after},
+                  {"planning_ik_solves_after", d.planning_ik_solves_after}});
   }
   // The first and the last disturbance again, flat, for one-line queries.
   const Disturbance* first = l.first_disturbance();
@@ -188,8 +199,10 @@ std::string to_json_line(const ResultLine& l) {
   j["expansions_after_last_disturbance"] = flat(last, &Disturbance::expansions_after);
   j["planner_cpu_after_first_disturbance"] = flat(first, &Disturbance::planner_cpu_after);
   j["planning_cpu_after_first_disturbance"] = flat(first, &Disturbance::planning_cpu_after);
-  j["collision_checks_after_first_disturbance"] = flat(first, &Disturbance::collision_checks_after);
-  j["ik_solves_after_first_disturbance"] = flat(first, &Disturbance::ik_solves_after);
+  j["planner_checks_after_first_disturbance"] = flat(first, &Disturbance::planner_checks_after);
+  j["planning_checks_after_first_disturbance"] = flat(first, &Disturbance::planning_checks_after);
+  j["planner_ik_solves_after_first_disturbance"] =
+      flat(first, &Disturbance::planner_ik_solves_after);
   return j.dump();
 }
 
@@ -223,6 +236,8 @@ ResultLine parse_result_line(const std::string& text) {
     l.motion_cpu_seconds = field<double>(j, "motion_cpu_seconds");
     l.planning_collision_checks = field<std::size_t>(j, "planning_collision_checks");
     l.planning_ik_solves = field<std::size_t>(j, "planning_ik_solves");
+    l.planner_collision_checks = field<std::size_t>(j, "planner_collision_checks");
+    l.planner_ik_solves = field<std::size_t>(j, "planner_ik_solves");
     l.halts = field<std::size_t>(j, "halts");
     l.tree_nodes = field<std::size_t>(j, "tree_nodes");
     l.conflicts = field<std::size_t>(j, "conflicts");
@@ -233,8 +248,10 @@ ResultLine parse_result_line(const std::string& text) {
            field<std::size_t>(d, "planner_calls_after"), field<std::size_t>(d, "expansions_after"),
            d.value("expanded_after", std::vector<std::string>{}),
            field<double>(d, "planner_cpu_after"), field<double>(d, "planning_cpu_after"),
-           field<std::size_t>(d, "collision_checks_after"),
-           field<std::size_t>(d, "ik_solves_after")});
+           field<std::size_t>(d, "planner_checks_after"),
+           field<std::size_t>(d, "planning_checks_after"),
+           field<std::size_t>(d, "planner_ik_solves_after"),
+           field<std::size_t>(d, "planning_ik_solves_after")});
     }
     return l;
   } catch (const nlohmann::json::exception& e) {

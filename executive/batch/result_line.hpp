@@ -31,9 +31,12 @@ struct Disturbance {
   /// planning (the planner's and the motion queries of the actions started).
   double planner_cpu_after = 0.0;
   double planning_cpu_after = 0.0;
-  /// The geometric queries of all planning at or after `time` (see `planning_collision_checks`).
-  std::size_t collision_checks_after = 0;
-  std::size_t ik_solves_after = 0;
+  /// The same planning counted in geometric queries (see `planning_collision_checks`): the
+  /// planner's collision checks and IK solves, and all planning's.
+  std::size_t planner_checks_after = 0;
+  std::size_t planning_checks_after = 0;
+  std::size_t planner_ik_solves_after = 0;
+  std::size_t planning_ik_solves_after = 0;
 };
 
 struct ResultLine {
@@ -69,6 +72,9 @@ struct ResultLine {
   /// gives the same figure on any machine.
   std::size_t planning_collision_checks = 0;
   std::size_t planning_ik_solves = 0;
+  /// The planner's part of them (as `planner_cpu_seconds` of `planning_cpu_seconds`).
+  std::size_t planner_collision_checks = 0;
+  std::size_t planner_ik_solves = 0;
   std::size_t halts = 0;
   std::size_t tree_nodes = 0;
   std::size_t conflicts = 0;

@@ -61,8 +61,8 @@ void add_disturbances(GroupSummary& g, const ResultLine& l) {
   if (const Disturbance* first = l.first_disturbance()) {
     g.planner_cpu_after_first_disturbance.push_back(first->planner_cpu_after);
     g.cpu_after_first_disturbance.push_back(first->planning_cpu_after);
-    g.checks_after_first_disturbance.push_back(double(first->collision_checks_after));
-    g.ik_after_first_disturbance.push_back(double(first->ik_solves_after));
+    g.planner_checks_after_first_disturbance.push_back(double(first->planner_checks_after));
+    g.planner_ik_after_first_disturbance.push_back(double(first->planner_ik_solves_after));
   }
 }
 
@@ -95,8 +95,9 @@ void finish(GroupSummary& g) {
   g.planner_cpu_after_first_disturbance_median = median(g.planner_cpu_after_first_disturbance);
   g.cpu_after_first_disturbance_median = median(g.cpu_after_first_disturbance);
   g.collision_checks_median = median(g.collision_checks);
-  g.checks_after_first_disturbance_median = median(g.checks_after_first_disturbance);
-  g.ik_after_first_disturbance_median = median(g.ik_after_first_disturbance);
+  g.planner_checks_after_first_disturbance_median =
+      median(g.planner_checks_after_first_disturbance);
+  g.planner_ik_after_first_disturbance_median = median(g.planner_ik_after_first_disturbance);
 }
 
 }  // namespace
@@ -261,8 +262,8 @@ void print_summary(const Summary& s, std::ostream& out, bool markdown) {
                      {"planner CPU after 1st disturbance med pabt / replan"},
                      {"CPU after 1st disturbance med pabt / replan"},
                      {"checks med pabt / replan"},
-                     {"checks after 1st disturbance med pabt / replan"},
-                     {"IK solves after 1st disturbance med pabt / replan"},
+                     {"planner checks after 1st disturbance med pabt / replan"},
+                     {"planner IK solves after 1st disturbance med pabt / replan"},
                      {"full plans med replan"}});
   bool any = false;
   std::set<std::string> scenarios;
@@ -290,10 +291,10 @@ void print_summary(const Summary& s, std::ostream& out, bool markdown) {
                      p->success_rate() >= r->success_rate() ? "yes" : "NO", times(ratio),
                      times(planner_ratio_after), times(ratio_after),
                      times(ratio_of(p->collision_checks_median, r->collision_checks_median)),
-                     times(ratio_of(p->checks_after_first_disturbance_median,
-                                    r->checks_after_first_disturbance_median)),
-                     times(ratio_of(p->ik_after_first_disturbance_median,
-                                    r->ik_after_first_disturbance_median)),
+                     times(ratio_of(p->planner_checks_after_first_disturbance_median,
+                                    r->planner_checks_after_first_disturbance_median)),
+                     times(ratio_of(p->planner_ik_after_first_disturbance_median,
+                                    r->planner_ik_after_first_disturbance_median)),
                      format_number(r->full_plans_median, 1)});
   }
   if (any) {

@@ -50,11 +50,13 @@ struct GroupSummary {
   std::vector<double> planner_cpu_after_first_disturbance, cpu_after_first_disturbance;
   std::optional<double> planner_cpu_after_first_disturbance_median;
   std::optional<double> cpu_after_first_disturbance_median;
-  /// The same planning counted in geometric queries (collision checks, IK solves), which a
-  /// seed repeats exactly: over the runs with a report, and from the first disturbance on.
-  std::vector<double> collision_checks, checks_after_first_disturbance, ik_after_first_disturbance;
-  std::optional<double> collision_checks_median, checks_after_first_disturbance_median,
-      ik_after_first_disturbance_median;
+  /// Planning counted in geometric queries, which a seed repeats exactly: all planning's
+  /// collision checks over the runs with a report; the planner's collision checks and IK
+  /// solves from the first disturbance on.
+  std::vector<double> collision_checks, planner_checks_after_first_disturbance,
+      planner_ik_after_first_disturbance;
+  std::optional<double> collision_checks_median, planner_checks_after_first_disturbance_median,
+      planner_ik_after_first_disturbance_median;
 
   /// Over the runs with a report: every event and fault that fired, by median firing time.
   std::vector<DisturbanceSummary> disturbances;

@@ -266,7 +266,7 @@ std::optional<std::vector<double>> ManipulationContext::solve_ik(std::size_t arm
   options.max_restarts = 8;
   options.rng_seed = params_.seed;
   ++stats_.ik_queries;
-  if (planning_depth_ > 0) ++stats_.planning_ik_solves;
+  if (planning_depth_ > 0) ++stats_.planning_work.ik_solves;
   IkResult r = planner::solve_ik(fk, limits_of(model.arm(arm)), target, options);
   if (!r.success) return std::nullopt;
   return std::move(r.q);
@@ -576,13 +576,13 @@ bool ManipulationContext::arm_config_free(std::size_t arm, const world::Pose2& b
 
 bool ManipulationContext::robot_free(const world::Pose2& base, const world::ArmJoints& q,
                                      const world::IgnoreSet& ignore) {
-  if (planning_depth_ > 0) ++stats_.planning_collision_checks;
+  if (planning_depth_ > 0) ++stats_.planning_work.collision_checks;
   // Held objects move with their grippers in this query (world/collision_scene.hpp).
   return sim_.collision_scene().robot_config_free(base, q, ignore);
 }
 
 bool ManipulationContext::base_pose_free(const world::Pose2& pose, const world::IgnoreSet& ignore) {
-  if (planning_depth_ > 0) ++stats_.planning_collision_checks;
+  if (planning_depth_ > 0) ++stats_.planning_work.collision_checks;
   return sim_.collision_scene().base_pose_free(pose, ignore);
 }
 

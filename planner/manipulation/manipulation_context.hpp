@@ -33,6 +33,26 @@ struct Route {
 /// Which grasps an arm action may use.
 enum class GraspFamily { TopDown, Side, Any };
 
+/// Geometric queries made while planning: robot configurations checked against the world, and
+/// IK solves. Unlike CPU time they are the same on every run of a seed, so growth and ratios
+/// read from them without a machine's noise.
+struct PlanningWork {
+  std::size_t collision_checks = 0;
+  std::size_t ik_solves = 0;
+
+  PlanningWork& operator+=(const PlanningWork& o) {
+    collision_checks += o.collision_checks;
+    ik_solves += o.ik_solves;
+    return *this;
+  }
+  friend PlanningWork operator-(PlanningWork a, const PlanningWork& b) {
+    a.collision_checks -= b.collision_checks;
+    a.ik_solves -= b.ik_solves;
+    return a;
+  }
+  bool operator==(const PlanningWork&) const = default;
+};
+
 /// Counts of the geometric work the domain did, for the run report.
 struct MotionStats {
   std::size_t base_plans = 0;
@@ -40,12 +60,9 @@ struct MotionStats {
   std::size_t failed_plans = 0;
   std::size_t ik_queries = 0;
   double planning_cpu_seconds = 0.0;
-  /// The geometric queries made while planning (inside a `PlanningScope`: refinements, plan
-  /// searches, and the motion queries actions make as they start): robot configurations
-  /// checked against the world, and IK solves. Unlike CPU time they are the same on every run
-  /// of a seed, so growth and ratios read from them without a machine's noise.
-  std::size_t planning_collision_checks = 0;
-  std::size_t planning_ik_solves = 0;
+  /// The geometric queries made while planning, inside a `PlanningScope`: refinements, plan
+  /// searches, and the motion queries actions make as they start.
+  PlanningWork planning_work;
 };
 
 /// An arm configuration that reaches a target, with the pre-target configuration the arm comes
@@ -81,7 +98,7 @@ class ManipulationContext {
   const MotionStats& stats() const { return stats_; }
 
   /// While one lives, the context's collision checks and IK solves count as planning work
-  /// (`MotionStats::planning_collision_checks`, `planning_ik_solves`). Scopes nest: a
+  /// (`MotionStats::planning_work`). Scopes nest: a
   /// refinement's scope and the motion queries inside it count each query once. What is
   /// queried outside every scope (conditions ticked, actions checking as they run) is not
   /// planning, as it is not in the planning CPU time either.

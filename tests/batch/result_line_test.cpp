@@ -29,13 +29,13 @@ const char* kReport = R"json({
   ],
   "planning_cpu_steps": [
     {"t": 0.0, "planner_seconds": 0.001, "action_motion_seconds": 0.003,
-     "collision_checks": 1000, "ik_solves": 4},
+     "planner_collision_checks": 400, "planner_ik_solves": 4, "action_collision_checks": 600},
     {"t": 3.1, "planner_seconds": 0.002, "action_motion_seconds": 0.0,
-     "collision_checks": 400, "ik_solves": 1},
+     "planner_collision_checks": 400, "planner_ik_solves": 1},
     {"t": 6.0, "planner_seconds": 0.001, "action_motion_seconds": 0.0005,
-     "collision_checks": 300, "ik_solves": 2},
+     "planner_collision_checks": 100, "planner_ik_solves": 2, "action_collision_checks": 200},
     {"t": 6.6, "planner_seconds": 0.003, "action_motion_seconds": 0.0015,
-     "collision_checks": 50, "ik_solves": 0}
+     "planner_collision_checks": 50, "action_collision_checks": 0, "action_ik_solves": 1}
   ]
 })json";
 
@@ -86,11 +86,16 @@ TEST(ResultLine, FromAReport) {
   EXPECT_DOUBLE_EQ(l.disturbances[0].planning_cpu_after, 0.006);
   EXPECT_EQ(l.planning_collision_checks, 1750u);
   EXPECT_EQ(l.planning_ik_solves, 7u);
-  EXPECT_EQ(l.disturbances[0].collision_checks_after, 350u);
-  EXPECT_EQ(l.disturbances[0].ik_solves_after, 2u);
+  EXPECT_EQ(l.planner_collision_checks, 950u);
+  EXPECT_EQ(l.planner_ik_solves, 7u);
+  // From the fault on: the planner's checks 100 + 50, the actions' 200 more; IK 2, and 1 more.
+  EXPECT_EQ(l.disturbances[0].planner_checks_after, 150u);
+  EXPECT_EQ(l.disturbances[0].planning_checks_after, 350u);
+  EXPECT_EQ(l.disturbances[0].planner_ik_solves_after, 2u);
+  EXPECT_EQ(l.disturbances[0].planning_ik_solves_after, 3u);
   EXPECT_EQ(l.disturbances[1].planner_calls_after, 0u);
   EXPECT_DOUBLE_EQ(l.disturbances[1].planning_cpu_after, 0.0);
-  EXPECT_EQ(l.disturbances[1].collision_checks_after, 0u);
+  EXPECT_EQ(l.disturbances[1].planning_checks_after, 0u);
   EXPECT_EQ(l.first_disturbance()->name, "cube_slips");
   EXPECT_EQ(l.last_disturbance()->name, "late");
 }
@@ -140,8 +145,9 @@ TEST(ResultLine, RoundTripsThroughJson) {
   EXPECT_NE(text.find(R"("expansions_after_first_disturbance":1)"), std::string::npos) << text;
   EXPECT_NE(text.find(R"("planner_calls_after_last_disturbance":0)"), std::string::npos);
   EXPECT_NE(text.find(R"("planning_collision_checks":1750)"), std::string::npos);
-  EXPECT_NE(text.find(R"("collision_checks_after_first_disturbance":350)"), std::string::npos);
-  EXPECT_NE(text.find(R"("ik_solves_after_first_disturbance":2)"), std::string::npos);
+  EXPECT_NE(text.find(R"("planner_checks_after_first_disturbance":150)"), std::string::npos);
+  EXPECT_NE(text.find(R"("planning_checks_after_first_disturbance":350)"), std::string::npos);
+  EXPECT_NE(text.find(R"("planner_ik_solves_after_first_disturbance":2)"), std::string::npos);
   EXPECT_NE(text.find(R"("error":null)"), std::string::npos);
 }
 
@@ -181,7 +187,7 @@ TEST(ResultLine, TimingFieldsAreTheMeasuredOnes) {
   EXPECT_EQ(std::find(f.begin(), f.end(), "sim_time"), f.end());
   // The work counts repeat exactly: a re-run of a seed must match them.
   EXPECT_EQ(std::find(f.begin(), f.end(), "planning_collision_checks"), f.end());
-  EXPECT_EQ(std::find(f.begin(), f.end(), "collision_checks_after_first_disturbance"), f.end());
+  EXPECT_EQ(std::find(f.begin(), f.end(), "planner_checks_after_first_disturbance"), f.end());
 }
 
 }  // namespace

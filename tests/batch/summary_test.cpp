@@ -19,16 +19,18 @@ namespace fs = std::filesystem;
 
 // Hand-written result lines: alpha has 5 PA-BT runs (one ran out of time) and 2 baseline
 // runs (one threw); beta has PA-BT only, one run being the expected "unachievable".
-const char* kLines[] =
-    {
-        R"({"job":0,"scenario":"alpha","file":"a.yaml","seed":1,"executive":"pabt","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":10,"wall_seconds":0.1,"expansions":4,"full_plans":0,"planning_cpu_seconds":0.001,"planning_collision_checks":100,"disturbances":[{"name":"ball_in","type":"event","t":2,"planner_calls_after":2,"expansions_after":2,"collision_checks_after":50,"ik_solves_after":2},{"name":"ball_out","type":"event","t":5,"planner_calls_after":0,"expansions_after":0}]})",
-        R"({"job":1,"scenario":"alpha","file":"a.yaml","seed":1,"executive":"replan","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":50,"wall_seconds":0.5,"expansions":0,"full_plans":3,"planning_cpu_seconds":0.02,"planning_collision_checks":3000,"disturbances":[{"name":"ball_out","type":"event","t":6,"planner_calls_after":1,"expansions_after":0,"collision_checks_after":2000,"ik_solves_after":12}]})",
-        R"({"job":2,"scenario":"alpha","file":"a.yaml","seed":2,"executive":"pabt","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":20,"wall_seconds":0.2,"expansions":6,"full_plans":0,"planning_cpu_seconds":0.002,"planning_collision_checks":200,"disturbances":[{"name":"ball_in","type":"event","t":2,"planner_calls_after":2,"expansions_after":2,"collision_checks_after":150,"ik_solves_after":4},{"name":"ball_out","type":"event","t":5,"planner_calls_after":1,"expansions_after":0}]})",
-        R"({"job":3,"scenario":"alpha","file":"a.yaml","seed":2,"executive":"replan","outcome":"error","expected_outcome":"goal_reached","success":false,"error":"exit code 2: pabt: error: boom","sim_time":null,"wall_seconds":0.05,"expansions":null,"full_plans":null,"planning_cpu_seconds":null,"disturbances":[]})",
-        R"({"job":4,"scenario":"alpha","file":"a.yaml","seed":3,"executive":"pabt","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":30,"wall_seconds":0.3,"expansions":8,"full_plans":0,"planning_cpu_seconds":0.003,"planning_collision_checks":300,"disturbances":[]})",
-        R"({"job":6,"scenario":"alpha","file":"a.yaml","seed":4,"executive":"pabt","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":40,"wall_seconds":0.4,"expansions":10,"full_plans":0,"planning_cpu_seconds":0.004,"planning_collision_checks":400,"disturbances":[]})",
-        R"({"job":8,"scenario":"alpha","file":"a.yaml","seed":5,"executive":"pabt","outcome":"time_limit","expected_outcome":"goal_reached","success":false,"error":null,"sim_time":1000,"wall_seconds":9.0,"expansions":12,"full_plans":0,"planning_cpu_seconds":0.1,"planning_collision_checks":1000,"disturbances":[]})",
-        R"({"job":10,"scenario":"beta","file":"b.yaml","seed":1,"executive":"pabt","outcome":"unachievable","expected_outcome":"unachievable","success":true,"error":null,"sim_time":0,"wall_seconds":0.01,"expansions":0,"full_plans":0,"planning_cpu_seconds":0.0001,"disturbances":[]})",
+const char*
+    kLines
+        [] =
+            {
+                R"({"job":0,"scenario":"alpha","file":"a.yaml","seed":1,"executive":"pabt","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":10,"wall_seconds":0.1,"expansions":4,"full_plans":0,"planning_cpu_seconds":0.001,"planning_collision_checks":100,"disturbances":[{"name":"ball_in","type":"event","t":2,"planner_calls_after":2,"expansions_after":2,"planner_checks_after":50,"planner_ik_solves_after":2},{"name":"ball_out","type":"event","t":5,"planner_calls_after":0,"expansions_after":0}]})",
+                R"({"job":1,"scenario":"alpha","file":"a.yaml","seed":1,"executive":"replan","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":50,"wall_seconds":0.5,"expansions":0,"full_plans":3,"planning_cpu_seconds":0.02,"planning_collision_checks":3000,"disturbances":[{"name":"ball_out","type":"event","t":6,"planner_calls_after":1,"expansions_after":0,"planner_checks_after":2000,"planner_ik_solves_after":12}]})",
+                R"({"job":2,"scenario":"alpha","file":"a.yaml","seed":2,"executive":"pabt","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":20,"wall_seconds":0.2,"expansions":6,"full_plans":0,"planning_cpu_seconds":0.002,"planning_collision_checks":200,"disturbances":[{"name":"ball_in","type":"event","t":2,"planner_calls_after":2,"expansions_after":2,"planner_checks_after":150,"planner_ik_solves_after":4},{"name":"ball_out","type":"event","t":5,"planner_calls_after":1,"expansions_after":0}]})",
+                R"({"job":3,"scenario":"alpha","file":"a.yaml","seed":2,"executive":"replan","outcome":"error","expected_outcome":"goal_reached","success":false,"error":"exit code 2: pabt: error: boom","sim_time":null,"wall_seconds":0.05,"expansions":null,"full_plans":null,"planning_cpu_seconds":null,"disturbances":[]})",
+                R"({"job":4,"scenario":"alpha","file":"a.yaml","seed":3,"executive":"pabt","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":30,"wall_seconds":0.3,"expansions":8,"full_plans":0,"planning_cpu_seconds":0.003,"planning_collision_checks":300,"disturbances":[]})",
+                R"({"job":6,"scenario":"alpha","file":"a.yaml","seed":4,"executive":"pabt","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":40,"wall_seconds":0.4,"expansions":10,"full_plans":0,"planning_cpu_seconds":0.004,"planning_collision_checks":400,"disturbances":[]})",
+                R"({"job":8,"scenario":"alpha","file":"a.yaml","seed":5,"executive":"pabt","outcome":"time_limit","expected_outcome":"goal_reached","success":false,"error":null,"sim_time":1000,"wall_seconds":9.0,"expansions":12,"full_plans":0,"planning_cpu_seconds":0.1,"planning_collision_checks":1000,"disturbances":[]})",
+                R"({"job":10,"scenario":"beta","file":"b.yaml","seed":1,"executive":"pabt","outcome":"unachievable","expected_outcome":"unachievable","success":true,"error":null,"sim_time":0,"wall_seconds":0.01,"expansions":0,"full_plans":0,"planning_cpu_seconds":0.0001,"disturbances":[]})",
 };
 
 fs::path scratch(const std::string& name) {
@@ -84,9 +86,9 @@ TEST(Summary, StatisticsPerScenarioAndExecutive) {
   EXPECT_DOUBLE_EQ(*r->time_median, 50);
   EXPECT_DOUBLE_EQ(*r->full_plans_median, 3);
   EXPECT_DOUBLE_EQ(*p->collision_checks_median, 300);
-  EXPECT_DOUBLE_EQ(*p->checks_after_first_disturbance_median, 100);
-  EXPECT_DOUBLE_EQ(*p->ik_after_first_disturbance_median, 3);
-  EXPECT_DOUBLE_EQ(*r->checks_after_first_disturbance_median, 2000);
+  EXPECT_DOUBLE_EQ(*p->planner_checks_after_first_disturbance_median, 100);
+  EXPECT_DOUBLE_EQ(*p->planner_ik_after_first_disturbance_median, 3);
+  EXPECT_DOUBLE_EQ(*r->planner_checks_after_first_disturbance_median, 2000);
 
   const GroupSummary* b = s.find("beta", "pabt");
   ASSERT_NE(b, nullptr);
@@ -121,8 +123,8 @@ TEST(Summary, TheTableAndTheComparison) {
   EXPECT_NE(text.find("pabt ≥ replan"), std::string::npos);
   // alpha: PA-BT 80 % against the baseline's 50 %; CPU medians 3 ms against 20 ms.
   EXPECT_NE(text.find("0.15×"), std::string::npos) << text;
-  // ... collision checks 300 against 3000; from the first disturbance on, 100 checks and 3 IK
-  // solves (medians of 50 and 150, 2 and 4) against 2000 and 12.
+  // ... collision checks 300 against 3000; from the first disturbance on, the planner's 100 checks
+  // and 3 IK solves (medians of 50 and 150, 2 and 4) against 2000 and 12.
   EXPECT_NE(text.find("0.10×"), std::string::npos) << text;
   EXPECT_NE(text.find("0.05×"), std::string::npos) << text;
   EXPECT_NE(text.find("0.25×"), std::string::npos) << text;

@@ -156,13 +156,13 @@ TEST_F(DomainFixture, GeometricQueriesCountAsPlanningWorkOnlyInsideAPlanningScop
   sim.step(1);
   ASSERT_TRUE(holds("reachable(arm, cube)"));  // IK and collision checks, outside any scope
   EXPECT_GT(stats.ik_queries, 0u);
-  EXPECT_EQ(stats.planning_ik_solves, 0u);
-  EXPECT_EQ(stats.planning_collision_checks, 0u);
+  EXPECT_EQ(stats.planning_work.ik_solves, 0u);
+  EXPECT_EQ(stats.planning_work.collision_checks, 0u);
 
   // A binding samples base poses (IK, checks) and plans a route (checks): planning work.
   ASSERT_EQ(achievers("reachable(arm, puck)").size(), 1u);
-  const std::size_t checks = stats.planning_collision_checks;
-  const std::size_t ik = stats.planning_ik_solves;
+  const std::size_t checks = stats.planning_work.collision_checks;
+  const std::size_t ik = stats.planning_work.ik_solves;
   EXPECT_GT(checks, 0u);
   EXPECT_GT(ik, 0u);
 
@@ -172,18 +172,18 @@ TEST_F(DomainFixture, GeometricQueriesCountAsPlanningWorkOnlyInsideAPlanningScop
   {
     const ManipulationContext::PlanningScope refinement(ctx);
     EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));
-    EXPECT_EQ(stats.planning_collision_checks, checks + 1);
+    EXPECT_EQ(stats.planning_work.collision_checks, checks + 1);
     {
       const ManipulationContext::PlanningScope motion_query(ctx);
       EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));
     }
-    EXPECT_EQ(stats.planning_collision_checks, checks + 2);
+    EXPECT_EQ(stats.planning_work.collision_checks, checks + 2);
     EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));  // the inner scope closed, not this one
-    EXPECT_EQ(stats.planning_collision_checks, checks + 3);
+    EXPECT_EQ(stats.planning_work.collision_checks, checks + 3);
   }
   EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));  // every scope has closed
-  EXPECT_EQ(stats.planning_collision_checks, checks + 3);
-  EXPECT_EQ(stats.planning_ik_solves, ik);
+  EXPECT_EQ(stats.planning_work.collision_checks, checks + 3);
+  EXPECT_EQ(stats.planning_work.ik_solves, ik);
 }
 
 // A route may touch the place's own object where it starts and ends, never on the way: one
