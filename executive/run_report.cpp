@@ -63,6 +63,7 @@ std::string to_json(const RunReport& r) {
   j["motion"] = {{"base_plans", r.motion.base_plans},
                  {"arm_plans", r.motion.arm_plans},
                  {"failed_plans", r.motion.failed_plans},
+                 {"timed_out_plans", r.motion.timed_out_plans},
                  {"ik_queries", r.motion.ik_queries},
                  {"cpu_seconds", r.motion.planning_cpu_seconds},
                  {"planning_collision_checks", r.motion.planning_work.collision_checks},

@@ -110,6 +110,7 @@ ResultLine result_from_report(const Job& job, const std::string& report_json,
     line.motion_cpu_seconds = field<double>(*m, "cpu_seconds");
     line.planning_collision_checks = field<std::size_t>(*m, "planning_collision_checks");
     line.planning_ik_solves = field<std::size_t>(*m, "planning_ik_solves");
+    line.motion_timeouts = field<std::size_t>(*m, "timed_out_plans");
   }
   if (const auto u = r.find("unachievable"); u != r.end() && u->is_object()) {
     line.unachievable_condition = field<std::string>(*u, "condition");
@@ -166,6 +167,7 @@ std::string to_json_line(const ResultLine& l) {
   j["motion_cpu_seconds"] = nullable(r, l.motion_cpu_seconds);
   j["planning_collision_checks"] = nullable(r, l.planning_collision_checks);
   j["planning_ik_solves"] = nullable(r, l.planning_ik_solves);
+  j["motion_timeouts"] = nullable(r, l.motion_timeouts);
   j["planner_collision_checks"] = nullable(r, l.planner_collision_checks);
   j["planner_ik_solves"] = nullable(r, l.planner_ik_solves);
   j["halts"] = nullable(r, l.halts);
@@ -236,6 +238,7 @@ ResultLine parse_result_line(const std::string& text) {
     l.motion_cpu_seconds = field<double>(j, "motion_cpu_seconds");
     l.planning_collision_checks = field<std::size_t>(j, "planning_collision_checks");
     l.planning_ik_solves = field<std::size_t>(j, "planning_ik_solves");
+    l.motion_timeouts = field<std::size_t>(j, "motion_timeouts");
     l.planner_collision_checks = field<std::size_t>(j, "planner_collision_checks");
     l.planner_ik_solves = field<std::size_t>(j, "planner_ik_solves");
     l.halts = field<std::size_t>(j, "halts");

@@ -72,6 +72,9 @@ struct ResultLine {
   /// gives the same figure on any machine.
   std::size_t planning_collision_checks = 0;
   std::size_t planning_ik_solves = 0;
+  /// Motion queries that failed on their time budget: where there is one, the two counts
+  /// above depend on the machine's speed (such a query checks states until time runs out).
+  std::size_t motion_timeouts = 0;
   /// The planner's part of them (as `planner_cpu_seconds` of `planning_cpu_seconds`).
   std::size_t planner_collision_checks = 0;
   std::size_t planner_ik_solves = 0;

@@ -148,6 +148,7 @@ Summary summarize(std::vector<ResultLine> lines) {
     g.full_plans.push_back(double(l.full_plans));
     g.wall.push_back(l.wall_seconds);
     g.collision_checks.push_back(double(l.planning_collision_checks));
+    if (l.motion_timeouts > 0) ++s.lines_with_motion_timeouts;
     add_disturbances(g, l);
   }
   for (auto& [key, g] : groups) {
@@ -300,6 +301,10 @@ void print_summary(const Summary& s, std::ostream& out, bool markdown) {
   if (any) {
     out << "\n";
     compare.print(out, markdown);
+    out << note << "checks, IK solves: the geometric queries of planning, counted; a seed "
+        << "repeats them exactly except in a run with a motion query that failed on its time "
+        << "budget (" << s.lines_with_motion_timeouts << " of " << s.lines
+        << " runs here: motion_timeouts in the result lines).\n";
   }
 }
 

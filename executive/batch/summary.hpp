@@ -65,6 +65,9 @@ struct GroupSummary {
 struct Summary {
   std::vector<GroupSummary> groups;  ///< by scenario name, then pabt, replan, others
   std::size_t lines = 0;
+  /// Lines with a motion query that failed on its time budget: their counts of collision checks
+  /// depend on the machine's speed.
+  std::size_t lines_with_motion_timeouts = 0;
   /// Lines whose (file, scenario, seed, executive) came before: overlapping inputs.
   std::size_t duplicates = 0;
   const GroupSummary* find(const std::string& scenario, const std::string& executive) const;

@@ -185,6 +185,7 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
       break;
     }
     ++stats_.failed_plans;
+    if (plan.failure == PlanFailure::NoPath) ++stats_.timed_out_plans;
   }
   stats_.planning_cpu_seconds += sw.cpu_seconds();
   return route;
@@ -625,6 +626,7 @@ std::vector<std::vector<double>> ManipulationContext::arm_path(std::size_t arm,
   stats_.planning_cpu_seconds += sw.cpu_seconds();
   if (!plan.success) {
     ++stats_.failed_plans;
+    if (plan.failure == PlanFailure::NoPath) ++stats_.timed_out_plans;
     if (why_not != nullptr) {
       world::ArmJoints q = sim_.joints();
       auto hit = [&](std::span<const double> at) {

@@ -58,6 +58,10 @@ struct MotionStats {
   std::size_t base_plans = 0;
   std::size_t arm_plans = 0;
   std::size_t failed_plans = 0;
+  /// Failed queries that searched until their time budget ran out (`PlanFailure::NoPath`):
+  /// how many states they checked depends on the machine's speed, so a run with one does not
+  /// repeat `planning_work.collision_checks` exactly (its trajectory, it does).
+  std::size_t timed_out_plans = 0;
   std::size_t ik_queries = 0;
   double planning_cpu_seconds = 0.0;
   /// The geometric queries made while planning, inside a `PlanningScope`: refinements, plan

@@ -14,7 +14,8 @@ const char* kReport = R"json({
   "full_plans": 0, "outcome": "goal_reached", "sim_time": 17.5, "wall_seconds": 0.4,
   "ticks": 176, "expansions": 4, "conflicts": 1, "planning_cpu_seconds": 0.012,
   "motion": {"base_plans": 2, "arm_plans": 3, "failed_plans": 0, "ik_queries": 9,
-             "cpu_seconds": 0.01, "planning_collision_checks": 1750, "planning_ik_solves": 7},
+             "cpu_seconds": 0.01, "planning_collision_checks": 1750, "planning_ik_solves": 7,
+             "timed_out_plans": 1},
   "halts": 12, "tree_nodes": 40, "something_new": [1, 2],
   "world_events": [
     {"t": 6.0, "type": "fault", "name": "cube_slips", "kind": "Slip", "description": "..."},
@@ -86,6 +87,7 @@ TEST(ResultLine, FromAReport) {
   EXPECT_DOUBLE_EQ(l.disturbances[0].planning_cpu_after, 0.006);
   EXPECT_EQ(l.planning_collision_checks, 1750u);
   EXPECT_EQ(l.planning_ik_solves, 7u);
+  EXPECT_EQ(l.motion_timeouts, 1u);
   EXPECT_EQ(l.planner_collision_checks, 950u);
   EXPECT_EQ(l.planner_ik_solves, 7u);
   // From the fault on: the planner's checks 100 + 50, the actions' 200 more; IK 2, and 1 more.
@@ -145,6 +147,7 @@ TEST(ResultLine, RoundTripsThroughJson) {
   EXPECT_NE(text.find(R"("expansions_after_first_disturbance":1)"), std::string::npos) << text;
   EXPECT_NE(text.find(R"("planner_calls_after_last_disturbance":0)"), std::string::npos);
   EXPECT_NE(text.find(R"("planning_collision_checks":1750)"), std::string::npos);
+  EXPECT_NE(text.find(R"("motion_timeouts":1)"), std::string::npos);
   EXPECT_NE(text.find(R"("planner_checks_after_first_disturbance":150)"), std::string::npos);
   EXPECT_NE(text.find(R"("planning_checks_after_first_disturbance":350)"), std::string::npos);
   EXPECT_NE(text.find(R"("planner_ik_solves_after_first_disturbance":2)"), std::string::npos);

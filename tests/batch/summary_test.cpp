@@ -29,7 +29,7 @@ const char*
                 R"({"job":3,"scenario":"alpha","file":"a.yaml","seed":2,"executive":"replan","outcome":"error","expected_outcome":"goal_reached","success":false,"error":"exit code 2: pabt: error: boom","sim_time":null,"wall_seconds":0.05,"expansions":null,"full_plans":null,"planning_cpu_seconds":null,"disturbances":[]})",
                 R"({"job":4,"scenario":"alpha","file":"a.yaml","seed":3,"executive":"pabt","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":30,"wall_seconds":0.3,"expansions":8,"full_plans":0,"planning_cpu_seconds":0.003,"planning_collision_checks":300,"disturbances":[]})",
                 R"({"job":6,"scenario":"alpha","file":"a.yaml","seed":4,"executive":"pabt","outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":40,"wall_seconds":0.4,"expansions":10,"full_plans":0,"planning_cpu_seconds":0.004,"planning_collision_checks":400,"disturbances":[]})",
-                R"({"job":8,"scenario":"alpha","file":"a.yaml","seed":5,"executive":"pabt","outcome":"time_limit","expected_outcome":"goal_reached","success":false,"error":null,"sim_time":1000,"wall_seconds":9.0,"expansions":12,"full_plans":0,"planning_cpu_seconds":0.1,"planning_collision_checks":1000,"disturbances":[]})",
+                R"({"job":8,"scenario":"alpha","file":"a.yaml","seed":5,"executive":"pabt","outcome":"time_limit","expected_outcome":"goal_reached","success":false,"error":null,"sim_time":1000,"wall_seconds":9.0,"expansions":12,"full_plans":0,"planning_cpu_seconds":0.1,"planning_collision_checks":1000,"motion_timeouts":2,"disturbances":[]})",
                 R"({"job":10,"scenario":"beta","file":"b.yaml","seed":1,"executive":"pabt","outcome":"unachievable","expected_outcome":"unachievable","success":true,"error":null,"sim_time":0,"wall_seconds":0.01,"expansions":0,"full_plans":0,"planning_cpu_seconds":0.0001,"disturbances":[]})",
 };
 
@@ -128,6 +128,7 @@ TEST(Summary, TheTableAndTheComparison) {
   EXPECT_NE(text.find("0.10×"), std::string::npos) << text;
   EXPECT_NE(text.find("0.05×"), std::string::npos) << text;
   EXPECT_NE(text.find("0.25×"), std::string::npos) << text;
+  EXPECT_NE(text.find("(1 of 8 runs here"), std::string::npos) << text;
   const std::string md = printed(summarize(lines_from(all_lines(), "markdown")), true);
   EXPECT_NE(md.find("| scenario | executive | runs |"), std::string::npos) << md;
   EXPECT_NE(md.find("| alpha | pabt | 5 | 80 % |"), std::string::npos) << md;
