@@ -135,10 +135,9 @@ TEST(Conflict, AHoistedPreconditionIsNeededOnlyUntilTheGoalItServesHolds) {
   const auto outcome = testing::run_until_done(tree, planner);
   ASSERT_TRUE(outcome.success) << (outcome.unachievable ? outcome.unachievable->reason
                                                         : "no success in 200 ticks");
-  EXPECT_THAT(world.done(),
-              ElementsAre("MoveTo(b)", "Pick(b)", "MoveTo(a)", "Pick(a)", "MoveAside(a)",
-                          "MoveTo(bin)", "Place(b, bin)", "MoveTo(c)", "Pick(c)", "MoveTo(bin2)",
-                          "Place(c, bin2)"));
+  EXPECT_THAT(world.done(), ElementsAre("MoveTo(b)", "Pick(b)", "MoveTo(a)", "Pick(a)",
+                                        "MoveAside(a)", "MoveTo(bin)", "Place(b, bin)", "MoveTo(c)",
+                                        "Pick(c)", "MoveTo(bin2)", "Place(c, bin2)"));
   // One conflict (Pick(a) undoes in(a, bin)); going to c conflicts with nothing.
   EXPECT_EQ(planner.stats().conflicts, 1u);
   // The hoisted subtree sits at the root, ahead of in(a, bin), inside its guard.
