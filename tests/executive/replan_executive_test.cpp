@@ -38,6 +38,10 @@ RunReport run(const Scenario& s, ExecutiveKind kind, const std::filesystem::path
   RunOptions options;
   options.executive = kind;
   options.trace_file = trace;
+  // These tests check what the baseline plans, not how fast: under the sanitizers, on a slow
+  // machine, one search can take longer than the default 10 s of CPU (CI ran out of it). The
+  // node bound still ends a search that cannot succeed.
+  options.replan.max_search_cpu_seconds = 600.0;
   Executive exec(s, options);
   return exec.run();
 }
