@@ -52,14 +52,7 @@ void PabtStrategy::goal_added(const planner::Literal& goal,
 
 bt::Status PabtStrategy::after_tick(bt::Status s, std::optional<Outcome>& outcome) {
   for (int i = 0; s == bt::Status::Failure && i < kMaxRefinementsPerStep; ++i) {
-    const double motion_before = run_.ctx.stats().planning_cpu_seconds;
-    const planner::manipulation::PlanningWork work_before = run_.ctx.stats().planning_work;
-    planner::RefineResult r = [&] {
-      const planner::manipulation::ManipulationContext::PlanningScope planning(run_.ctx);
-      return planner_.refine();
-    }();
-    motion_cpu_in_refine_ += run_.ctx.stats().planning_cpu_seconds - motion_before;
-    work_in_refine_ += run_.ctx.stats().planning_work - work_before;
+    planner::RefineResult r = refinements_.measure(run_.ctx, [&] { return planner_.refine(); });
     const double now = run_.sim.time();
     run_.trace.refinement(now, r);
     const std::string what = describe(r);

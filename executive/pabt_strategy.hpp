@@ -1,5 +1,6 @@
 #pragma once
 
+#include "executive/planner_call_tally.hpp"
 #include "executive/run_session.hpp"
 #include "executive/strategy.hpp"
 #include "planner/pabt_planner.hpp"
@@ -20,15 +21,14 @@ class PabtStrategy final : public Strategy {
   bt::Status after_tick(bt::Status status, std::optional<Outcome>& outcome) override;
   std::size_t expansions() const override { return planner_.stats().expansions; }
   double planner_cpu_seconds() const override { return planner_.stats().cpu_seconds; }
-  double motion_cpu_in_planning() const override { return motion_cpu_in_refine_; }
-  planner::manipulation::PlanningWork planner_work() const override { return work_in_refine_; }
+  double motion_cpu_in_planning() const override { return refinements_.motion_cpu_seconds(); }
+  planner::manipulation::PlanningWork planner_work() const override { return refinements_.work(); }
   void finish(RunReport& report) override { report.planner = planner_.stats(); }
 
  private:
   RunSession& run_;
   planner::PabtPlanner planner_;
-  double motion_cpu_in_refine_ = 0.0;
-  planner::manipulation::PlanningWork work_in_refine_;
+  PlannerCallTally refinements_;
 };
 
 }  // namespace pabt::executive

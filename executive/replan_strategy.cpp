@@ -172,14 +172,8 @@ bool ReplanStrategy::replan(std::optional<Outcome>& outcome) {
     return false;
   }
 
-  const double motion_before = run_.ctx.stats().planning_cpu_seconds;
-  const planner::manipulation::PlanningWork work_before = run_.ctx.stats().planning_work;
-  const planner::SequencePlan plan = [&] {
-    const planner::manipulation::ManipulationContext::PlanningScope planning(run_.ctx);
-    return planner_.plan(goals);
-  }();
-  motion_cpu_in_search_ += run_.ctx.stats().planning_cpu_seconds - motion_before;
-  work_in_search_ += run_.ctx.stats().planning_work - work_before;
+  const planner::SequencePlan plan =
+      searches_.measure(run_.ctx, [&] { return planner_.plan(goals); });
   stats_.expansions += plan.instantiations;
   stats_.cpu_seconds += plan.cpu_seconds;
 
