@@ -236,15 +236,24 @@ struct CollisionScene::Impl {
     return q.hit;
   }
 
-  std::optional<std::string> robot_hit(const Pose2& b, const ArmJoints& q,
-                                       const IgnoreSet& ignore) const {
+  // `only_arm` >= 0 narrows the query to what that arm brings: its links and the object it
+  // holds, against the world and against the rest of the robot. What the other links touch is
+  // then left out: those links do not move in an arm's motion, so their contacts are not its
+  // business (an arm halted on the floor must not keep the other arm from tucking).
+  std::optional<std::string> robot_hit(const Pose2& b, const ArmJoints& q, const IgnoreSet& ignore,
+                                       int only_arm = -1) const {
+    const auto in_query = [&](int link) {
+      return only_arm < 0 || robot.link(static_cast<std::size_t>(link)).arm == only_arm;
+    };
     place_robot(b, q);
     for (const RobotPart& p : robot_parts) {
-      if (ignore.ignores_name(p.name)) continue;
+      if (!in_query(p.link) || ignore.ignores_name(p.name)) continue;
       if (const Body* hit = world_hit(*p.part.object, ignore, nullptr, true)) return hit->name;
     }
     for (const Body* body : held) {
-      if (ignore.ignores(body->name, body->category)) continue;
+      if ((only_arm >= 0 && body->attached_arm != only_arm) ||
+          ignore.ignores(body->name, body->category))
+        continue;
       for (const Part& part : body->carried)
         if (const Body* hit = world_hit(*part.object, ignore, body, true)) return hit->name;
     }
@@ -253,16 +262,18 @@ struct CollisionScene::Impl {
       for (std::size_t j = i + 1; j < robot_parts.size(); ++j) {
         const RobotPart& a = robot_parts[i];
         const RobotPart& c = robot_parts[j];
-        if (allowed_pair(a.link, c.link) || ignore.ignores_name(a.name) ||
-            ignore.ignores_name(c.name))
+        if ((!in_query(a.link) && !in_query(c.link)) || allowed_pair(a.link, c.link) ||
+            ignore.ignores_name(a.name) || ignore.ignores_name(c.name))
           continue;
         if (narrow_collide(*a.part.object, *c.part.object)) return c.name;
       }
     // A held object against the robot itself, apart from the arm that holds it.
     for (const Body* body : held) {
       if (ignore.ignores(body->name, body->category)) continue;
+      const bool body_in_query = only_arm < 0 || body->attached_arm == only_arm;
       for (const RobotPart& p : robot_parts) {
         if (robot.link(p.link).arm == body->attached_arm || ignore.ignores_name(p.name)) continue;
+        if (!body_in_query && !in_query(p.link)) continue;
         for (const Part& part : body->carried)
           if (narrow_collide(*part.object, *p.part.object)) return p.name;
       }
@@ -444,6 +455,14 @@ std::optional<std::string> CollisionScene::robot_config_collision(const Pose2& b
                                                                   const ArmJoints& q,
                                                                   const IgnoreSet& ignore) const {
   return impl_->robot_hit(base, q, ignore);
+}
+
+std::optional<std::string> CollisionScene::arm_config_collision(std::size_t arm, const Pose2& base,
+                                                                const ArmJoints& q,
+                                                                const IgnoreSet& ignore) const {
+  if (arm >= impl_->robot.arms().size())
+    throw WorldError("collision scene: no arm " + std::to_string(arm));
+  return impl_->robot_hit(base, q, ignore, static_cast<int>(arm));
 }
 
 bool CollisionScene::shape_free(const Shape& shape, const Eigen::Isometry3d& pose,

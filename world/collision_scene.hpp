@@ -126,6 +126,13 @@ class CollisionScene {
   /// self-collision; nullopt when free.
   std::optional<std::string> robot_config_collision(const Pose2& base, const ArmJoints& q,
                                                     const IgnoreSet& ignore = {}) const;
+  /// What arm `arm` hits at (`base`, `q`): the first body (or `robot/<link>`) that one of its
+  /// links or the object it holds touches. Contacts among the rest of the robot and the world
+  /// are left out, so this is the check for a motion of that arm alone, whatever the other
+  /// arms rest on. Throws WorldError for an unknown arm.
+  std::optional<std::string> arm_config_collision(std::size_t arm, const Pose2& base,
+                                                  const ArmJoints& q,
+                                                  const IgnoreSet& ignore = {}) const;
   /// `shape` at `pose` hits nothing apart from `ignore` (robot links included, at the
   /// current configuration, unless `BodyCategory::Robot` is ignored).
   bool shape_free(const Shape& shape, const Eigen::Isometry3d& pose,

@@ -147,9 +147,16 @@ bool Simulation::should_fail(std::string_view action_kind, std::string_view acti
 
 std::optional<std::string> Simulation::Impl::new_obstacle(const Pose2& next_base,
                                                           const ArmJoints& next_q,
-                                                          const IgnoreSet& ignore) {
+                                                          const IgnoreSet& ignore,
+                                                          std::optional<std::size_t> moving_arm) {
+  // A step of one arm is that arm's business alone: what the rest of the robot touches now
+  // neither stops it nor, taken as "touched before", lets it into the same body.
+  const auto collision = [&](const Pose2& at, const ArmJoints& joints, const IgnoreSet& skip) {
+    return moving_arm ? scene.arm_config_collision(*moving_arm, at, joints, skip)
+                      : scene.robot_config_collision(at, joints, skip);
+  };
   if (movers_in_scene_stale) place_movers_in_scene(false);  // where the movers will be
-  auto hit = scene.robot_config_collision(next_base, next_q, ignore);
+  auto hit = collision(next_base, next_q, ignore);
   if (!hit) return std::nullopt;
   // Bodies the robot touched before this step (a mover ran into it) do not stop it moving
   // away. This is the rare path: the scene is put back as it was for the question.
@@ -157,14 +164,14 @@ std::optional<std::string> Simulation::Impl::new_obstacle(const Pose2& next_base
   IgnoreSet touching = ignore;
   bool touches = false;
   for (std::size_t guard = 0; guard < 64; ++guard) {
-    const auto now_hit = scene.robot_config_collision(base, q, touching);
+    const auto now_hit = collision(base, q, touching);
     if (!now_hit) break;
     touching.add(*now_hit);
     touches = true;
   }
   place_movers_in_scene(false);
   if (!touches) return hit;
-  return scene.robot_config_collision(next_base, next_q, touching);
+  return collision(next_base, next_q, touching);
 }
 
 void Simulation::Impl::advance_base(double& metres, double& radians) {
@@ -207,7 +214,7 @@ void Simulation::Impl::advance_arms(double& radians) {
     c.path.plan(q[a], dt, c.scratch);
     q_scratch = q;
     q_scratch[a] = c.scratch.q;
-    if (const auto hit = new_obstacle(base, q_scratch, blocking_ignore_arm)) {
+    if (const auto hit = new_obstacle(base, q_scratch, blocking_ignore_arm, a)) {
       commands.finish(id, CommandState::Failure, FailureReason::Collision,
                       "arm " + quote(robot->arm(a).name) + " would hit " + quote(*hit), *hit);
       continue;

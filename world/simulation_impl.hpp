@@ -90,9 +90,11 @@ struct Simulation::Impl {
   /// furniture, walls and movers (and itself, with `ignore` = `blocking_ignore_arm`). What
   /// the current configuration touched before this step (movers where they were) does not
   /// count, so that the robot can back out of a mover that ran into it; a mover walking into
-  /// the robot during this step does count.
+  /// the robot during this step does count. With `moving_arm`, the step moves that arm only
+  /// and only what it brings (its links, what it holds) is asked about.
   std::optional<std::string> new_obstacle(const Pose2& next_base, const ArmJoints& next_q,
-                                          const IgnoreSet& ignore);
+                                          const IgnoreSet& ignore,
+                                          std::optional<std::size_t> moving_arm = std::nullopt);
   void try_grasp(std::size_t arm);
   void hold(std::size_t arm, std::size_t object);
   /// Ends the grasp of `arm` (the object is free and falls). Returns the object, if any.

@@ -35,12 +35,13 @@ WorldAction::Step lift_clear(ManipulationContext& ctx, std::size_t arm) {
     world::Simulation& sim = ctx.sim();
     const std::string& name = arm_name(ctx, arm);
     // What the arm touches now (an action halted at its grasp leaves the gripper on the floor
-    // or the table): those bodies may be touched while lifting away from them.
+    // or the table): those bodies may be touched while lifting away from them. Only this
+    // arm's contacts: another arm resting on the floor is that arm's lift.
     world::IgnoreSet touching;
     bool touches = false;
     for (int guard = 0; guard < 4; ++guard) {
       const auto hit =
-          sim.collision_scene().robot_config_collision(sim.base_pose(), sim.joints(), touching);
+          sim.collision_scene().arm_config_collision(arm, sim.base_pose(), sim.joints(), touching);
       if (!hit) break;
       touching.add(*hit);
       touches = true;

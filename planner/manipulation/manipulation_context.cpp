@@ -570,9 +570,10 @@ std::vector<world::Pose2> ManipulationContext::sample_base_poses(std::size_t arm
 bool ManipulationContext::arm_config_free(std::size_t arm, const world::Pose2& base,
                                           std::span<const double> q,
                                           const world::IgnoreSet& ignore) {
+  if (planning_depth_ > 0) ++stats_.planning_work.collision_checks;
   world::ArmJoints all = sim_.joints();
   all[arm].assign(q.begin(), q.end());
-  return robot_free(base, all, ignore);
+  return !sim_.collision_scene().arm_config_collision(arm, base, all, ignore);
 }
 
 bool ManipulationContext::robot_free(const world::Pose2& base, const world::ArmJoints& q,
@@ -631,7 +632,7 @@ std::vector<std::vector<double>> ManipulationContext::arm_path(std::size_t arm,
       world::ArmJoints q = sim_.joints();
       auto hit = [&](std::span<const double> at) {
         q[arm].assign(at.begin(), at.end());
-        return sim_.collision_scene().robot_config_collision(base, q, ignore);
+        return sim_.collision_scene().arm_config_collision(arm, base, q, ignore);
       };
       if (auto h = hit(from)) {
         *why_not = "the arm's start configuration touches '" + *h + "'";

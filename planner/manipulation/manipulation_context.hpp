@@ -204,8 +204,10 @@ class ManipulationContext {
 
   // ---- validity ---------------------------------------------------------------------------
 
-  /// The robot at `base` with arm `arm` at `q` (the other arms as they are now) is free,
-  /// apart from `ignore`.
+  /// Arm `arm` at `q`, on the base at `base`, hits nothing apart from `ignore`: neither the
+  /// world nor the rest of the robot (the other arms as they are now). What the base and the
+  /// other arms touch is not its business: they do not move with this arm, and an arm halted
+  /// on the floor must not keep another from moving.
   bool arm_config_free(std::size_t arm, const world::Pose2& base, std::span<const double> q,
                        const world::IgnoreSet& ignore);
   /// The robot at `base` with joints `q` hits nothing apart from `ignore` (and what it holds).

@@ -180,6 +180,33 @@ TEST(CollisionScene, DualArm_ArmsCanCollideWithEachOther) {
   EXPECT_EQ(hit->rfind("robot/", 0), 0u);
 }
 
+TEST(CollisionScene, ArmConfigCollision_AsksOnlyWhatThatArmBrings) {
+  Simulation sim(robot_scene({}, "dual_arm.urdf"));
+  const RobotModel& robot = sim.robot();
+  const CollisionScene& scene = sim.collision_scene();
+  const std::size_t left = robot.arm_index("left"), right = robot.arm_index("right");
+  // The right palm pressed onto the floor ahead of its shoulder (the TCP is 6 cm past the
+  // palm, so 8 cm "under" the floor); the left arm as it starts.
+  ArmJoints q = sim.joints();
+  const Eigen::Vector3d shoulder =
+      robot.link(robot.arm(right).joints[0].link).joint_origin.translation();
+  q[right] = reach_down(robot, right, {}, {shoulder.x() + 0.35, shoulder.y(), -0.08});
+  EXPECT_EQ(scene.robot_config_collision({}, q), kFloorName);
+  EXPECT_EQ(scene.arm_config_collision(right, {}, q), kFloorName);
+  EXPECT_FALSE(scene.arm_config_collision(left, {}, q))
+      << "the right arm's contact is not the left arm's business";
+  // Across the arms both arms are asked: the left arm swung over the right one hits it.
+  ArmJoints crossed = sim.joints();
+  crossed[left] = {-pi / 2, 0, 0, 0};
+  crossed[right] = {0, 0, 0, 0};
+  for (const std::size_t arm : {left, right}) {
+    const auto hit = scene.arm_config_collision(arm, {}, crossed);
+    ASSERT_TRUE(hit) << "arm " << arm;
+    EXPECT_EQ(hit->rfind("robot/", 0), 0u) << *hit;
+  }
+  EXPECT_THROW(scene.arm_config_collision(2, {}, q), WorldError);
+}
+
 TEST(CollisionScene, ShapeFree_ForPlacements) {
   SceneSpec s = robot_scene();
   s.furniture = {table("table", 1.5, 0.0, 0.4)};

@@ -252,6 +252,34 @@ TEST(ArmController, PitchingOntoTheBaseOrTheFloorFailsWithCollision) {
   EXPECT_THAT(down.message, HasSubstr("would hit 'floor'"));
 }
 
+TEST(ArmController, AnotherArmRestingOnTheFloorDoesNotLetThisOneIntoIt) {
+  // The right arm starts with its palm on the floor (an action halted at its grasp); the TCP
+  // is 6 cm past the palm.
+  SceneSpec s = robot_scene({}, "dual_arm.urdf");
+  std::vector<double> on_floor;
+  {
+    const Simulation probe(s);
+    const RobotModel& robot = probe.robot();
+    const std::size_t right = robot.arm_index("right");
+    const Eigen::Vector3d shoulder =
+        robot.link(robot.arm(right).joints[0].link).joint_origin.translation();
+    on_floor = testing::reach_down(robot, right, {}, {shoulder.x() + 0.35, shoulder.y(), -0.08});
+  }
+  s.robot.arm_start = {{"right", on_floor}};
+  Simulation sim(s);
+  ASSERT_EQ(sim.collision_scene().robot_config_collision(sim.base_pose(), sim.joints()),
+            kFloorName);
+  // The floor is touched already, but by the other arm: the left arm pointed down is stopped
+  // by it all the same.
+  const CommandStatus down = run_command(sim, sim.follow_arm_path("left", {{0.0, 1.6, 0.0, 0.0}}));
+  EXPECT_EQ(down.reason, FailureReason::Collision);
+  EXPECT_THAT(down.message, HasSubstr("would hit 'floor'"));
+  // And the right arm may lift away from what it touches.
+  std::vector<double> up = on_floor;
+  up[1] -= 0.3;
+  EXPECT_EQ(run_command(sim, sim.follow_arm_path("right", {up})).state, CommandState::Success);
+}
+
 TEST(ArmController, WaypointsOutsideTheLimitsOrOfTheWrongSizeAreUnreachable) {
   Simulation sim(robot_scene());
   const CommandStatus far = sim.command_status(sim.follow_arm_path("arm", {{0, 0, 3.0, 0}}));
