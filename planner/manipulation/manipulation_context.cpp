@@ -597,10 +597,14 @@ std::vector<std::vector<double>> ManipulationContext::arm_path(std::size_t arm,
   double longest = 0.0;
   for (std::size_t i = 0; i < from.size(); ++i)
     longest = std::max(longest, std::abs(to[i] - from[i]));
-  // The world's arm controller checks every control step (a few milliradians), so a path
-  // checked coarsely can graze a link between two checks and be stopped there.
-  constexpr double kArmCheckResolution = 0.01;  // radians
-  const int steps = std::max(1, static_cast<int>(std::ceil(longest / kArmCheckResolution)));
+  // The world's arm controller checks every control step (`arm_joint_speed / step_hz` on the
+  // leading joint, 5 mrad), so a path checked more coarsely can graze a link between two of
+  // the planner's checks and be stopped there: at 10 mrad, a left gripper's approach grazed
+  // the right gripper (arm_resting_on_floor, seed 22, the baseline). Half a control step, as
+  // routes are checked at half of path_clear's spacing.
+  const double check_resolution =
+      0.5 * params_.arm_joint_speed / sim_.spec().physics.step_hz;  // radians
+  const int steps = std::max(1, static_cast<int>(std::ceil(longest / check_resolution)));
   std::vector<double> q(from.size());
   bool straight = true;
   for (int s = 1; s <= steps && straight; ++s) {
@@ -618,7 +622,7 @@ std::vector<std::vector<double>> ManipulationContext::arm_path(std::size_t arm,
   PlanOptions options;
   options.time_budget = params_.motion_time_budget;
   options.seed = next_query_seed();
-  options.resolution = kArmCheckResolution;
+  options.resolution = check_resolution;
   ++stats_.arm_plans;
   const ArmValidity valid = [&](std::span<const double> qq) {
     return arm_config_free(arm, base, qq, ignore);
