@@ -11,4 +11,9 @@ std::string SourceMark::to_string() const {
   return out;
 }
 
+void remove_disturbances(Scenario& s) {
+  s.world.events.clear();
+  s.world.faults.clear();
+}
+
 }  // namespace pabt::executive

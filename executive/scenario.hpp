@@ -114,4 +114,10 @@ struct Scenario {
   SourceMark robot_mark;
 };
 
+/// Leaves out the scenario's disturbances — every event and fault — and keeps all else as the
+/// seed drew it (random ranges are drawn in file order whether their value is used or not):
+/// the run's undisturbed twin. A run minus its twin is the planning the disturbances cost,
+/// apart from the parts of the task that PA-BT would have expanded later anyway.
+void remove_disturbances(Scenario& s);
+
 }  // namespace pabt::executive

@@ -186,6 +186,7 @@ BatchSummary run_batch(const std::vector<Job>& jobs, const BatchOptions& options
                                        "--quiet",
                                        "--report",
                                        report.string()};
+      if (job.undisturbed) argv.push_back("--without-disturbances");
       argv.insert(argv.end(), options.extra_run_args.begin(), options.extra_run_args.end());
       running.push_back(
           {position, std::move(info), ChildProcess(argv, "/dev/null", errors), report, errors});

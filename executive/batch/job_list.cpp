@@ -58,13 +58,13 @@ std::vector<std::string> executives_for(const std::string& choice) {
 }
 
 std::vector<Job> make_jobs(const std::vector<std::filesystem::path>& files, SeedRange seeds,
-                           const std::vector<std::string>& executives) {
+                           const std::vector<std::string>& executives, bool undisturbed) {
   std::vector<Job> jobs;
   for (const auto& file : files) {
     // Up to `last` inclusive, without overflowing when `last` is the largest seed.
     for (std::uint64_t seed = seeds.first;; ++seed) {
       for (const std::string& e : executives)
-        jobs.push_back({jobs.size(), file, seed, e});
+        jobs.push_back({jobs.size(), file, seed, e, undisturbed});
       if (seed == seeds.last) break;
     }
   }

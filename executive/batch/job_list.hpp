@@ -19,6 +19,8 @@ struct Job {
   std::filesystem::path file;
   std::uint64_t seed = 0;
   std::string executive;  ///< "pabt" or "replan"
+  /// Run with the scenario's events and faults left out (`pabt run --without-disturbances`).
+  bool undisturbed = false;
 };
 
 /// Seeds `first..last`, both included.
@@ -46,9 +48,9 @@ std::vector<std::string> executives_for(const std::string& choice);
 
 /// Every job, file by file (in the order given), then seed by seed, then executive by
 /// executive: so the two executives' runs of one seed are neighbours, and a shard gets a share
-/// of every file.
+/// of every file. `undisturbed` makes every job an undisturbed twin.
 std::vector<Job> make_jobs(const std::vector<std::filesystem::path>& files, SeedRange seeds,
-                           const std::vector<std::string>& executives);
+                           const std::vector<std::string>& executives, bool undisturbed = false);
 
 /// The jobs of one shard, in order: those whose index is `shard.index` modulo `shard.count`.
 /// The shards of one job list partition it.

@@ -86,6 +86,7 @@ ResultLine result_from_report(const Job& job, const std::string& report_json,
   line.file = job.file.string();
   line.seed = job.seed;
   line.executive = job.executive;
+  line.undisturbed = job.undisturbed;
   line.scenario = field<std::string>(r, "scenario");
   line.outcome = field<std::string>(r, "outcome");
   line.expected_outcome = expected_outcome;
@@ -136,6 +137,7 @@ ResultLine result_from_error(const Job& job, const std::string& scenario,
   line.file = job.file.string();
   line.seed = job.seed;
   line.executive = job.executive;
+  line.undisturbed = job.undisturbed;
   line.outcome = "error";
   line.expected_outcome = expected_outcome;
   line.error = error.empty() ? "the run failed without a message" : error;
@@ -151,6 +153,7 @@ std::string to_json_line(const ResultLine& l) {
   j["file"] = l.file;
   j["seed"] = l.seed;
   j["executive"] = l.executive;
+  j["undisturbed"] = l.undisturbed;
   j["outcome"] = l.outcome;
   j["expected_outcome"] = nullable_text(l.expected_outcome);
   j["success"] = l.success;
@@ -221,6 +224,7 @@ ResultLine parse_result_line(const std::string& text) {
     l.file = field<std::string>(j, "file");
     l.seed = field<std::uint64_t>(j, "seed");
     l.executive = field<std::string>(j, "executive");
+    l.undisturbed = field<bool>(j, "undisturbed");  // absent (false) in older batches' lines
     l.outcome = field<std::string>(j, "outcome");
     l.expected_outcome = field<std::string>(j, "expected_outcome");
     l.success = field<bool>(j, "success");

@@ -45,6 +45,9 @@ struct ResultLine {
   std::string file;
   std::uint64_t seed = 0;
   std::string executive;
+  /// An undisturbed twin (`pabt batch --without-disturbances`): the scenario's events and
+  /// faults were left out, everything drawn from the seed kept.
+  bool undisturbed = false;
   /// goal_reached, unachievable, time_limit; or "error" when the run gave no report.
   std::string outcome;
   /// The scenario's `expect: outcome:` (goal_reached when it has none); empty when the

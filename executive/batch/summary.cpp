@@ -98,6 +98,82 @@ void finish(GroupSummary& g) {
   g.planner_checks_after_first_disturbance_median =
       median(g.planner_checks_after_first_disturbance);
   g.planner_ik_after_first_disturbance_median = median(g.planner_ik_after_first_disturbance);
+  g.extra_planner_checks_median = median(g.extra_planner_checks);
+  g.extra_planner_ik_median = median(g.extra_planner_ik);
+  g.extra_planner_cpu_median = median(g.extra_planner_cpu);
+}
+
+using RunKey = std::tuple<std::string, std::string, std::uint64_t, std::string>;
+RunKey run_key(const ResultLine& l) {
+  return {l.file, l.scenario, l.seed, l.executive};
+}
+
+// A disturbed run against its undisturbed twin: the planner's work the disturbances added.
+void add_extra_work(GroupSummary& g, const ResultLine& run, const ResultLine& twin) {
+  if (!twin.has_report || run.first_disturbance() == nullptr) return;
+  const auto minus = [](std::size_t a, std::size_t b) { return double(a) - double(b); };
+  g.extra_planner_checks.push_back(
+      minus(run.planner_collision_checks, twin.planner_collision_checks));
+  g.extra_planner_ik.push_back(minus(run.planner_ik_solves, twin.planner_ik_solves));
+  g.extra_planner_cpu.push_back(run.planner_cpu_seconds - twin.planner_cpu_seconds);
+}
+
+}  // namespace
+
+namespace {
+
+std::optional<double> ratio_of(const std::optional<double>& a, const std::optional<double>& b) {
+  return a && b && *b > 0 ? std::optional<double>(*a / *b) : std::nullopt;
+}
+
+std::string times(const std::optional<double>& v) {
+  return v ? format_number(v, 2) + "×" : "-";
+}
+
+// What the disturbances cost each executive's planner, run minus undisturbed twin, where both
+// executives have such pairs.
+void print_extra_work(const Summary& s, std::ostream& out, bool markdown) {
+  using A = TextTable::Align;
+  TextTable table({{"scenario", A::Left},
+                   {"pairs pabt / replan"},
+                   {"extra planner checks med pabt"},
+                   {"replan"},
+                   {"pabt / replan"},
+                   {"extra planner IK solves med pabt"},
+                   {"replan"},
+                   {"pabt / replan"},
+                   {"extra planner CPU med (ms) pabt"},
+                   {"replan"},
+                   {"pabt / replan"}});
+  bool any = false;
+  for (const GroupSummary& p : s.groups) {
+    if (p.executive != "pabt" || p.extra_planner_checks.empty()) continue;
+    const GroupSummary* r = s.find(p.scenario, "replan");
+    if (r == nullptr || r->extra_planner_checks.empty()) continue;
+    any = true;
+    table.add_row({p.scenario,
+                   std::to_string(p.extra_planner_checks.size()) + " / " +
+                       std::to_string(r->extra_planner_checks.size()),
+                   format_number(p.extra_planner_checks_median, 0),
+                   format_number(r->extra_planner_checks_median, 0),
+                   times(ratio_of(p.extra_planner_checks_median, r->extra_planner_checks_median)),
+                   format_number(p.extra_planner_ik_median, 0),
+                   format_number(r->extra_planner_ik_median, 0),
+                   times(ratio_of(p.extra_planner_ik_median, r->extra_planner_ik_median)),
+                   format_number(scaled(p.extra_planner_cpu_median, 1000.0), 1),
+                   format_number(scaled(r->extra_planner_cpu_median, 1000.0), 1),
+                   times(ratio_of(p.extra_planner_cpu_median, r->extra_planner_cpu_median))});
+  }
+  if (!any) return;
+  out << "\n";
+  table.print(out, markdown);
+  out << (markdown ? "\n" : "")
+      << "extra: a run's planner work minus that of its undisturbed twin (the same file, seed "
+      << "and executive with the events and faults left out: pabt batch "
+      << "--without-disturbances), over the seeds in which a disturbance fired; med: the "
+      << "median of those differences. Parts of the task that PA-BT expands only after a "
+      << "disturbance cancel out; a negative figure is work the disturbance saved (an object "
+      << "taken away need not be planned for).\n";
 }
 
 }  // namespace
@@ -128,9 +204,18 @@ Summary summarize(std::vector<ResultLine> lines) {
   s.lines = lines.size();
   using Key = std::tuple<std::string, int, std::string>;  // scenario, executive rank, executive
   std::map<Key, GroupSummary> groups;
-  std::set<std::tuple<std::string, std::string, std::uint64_t, std::string>> seen;
+  std::set<std::pair<RunKey, bool>> seen;
+  std::map<RunKey, const ResultLine*> twins;
   for (const ResultLine& l : lines) {
-    if (!seen.emplace(l.file, l.scenario, l.seed, l.executive).second) ++s.duplicates;
+    if (!seen.emplace(run_key(l), l.undisturbed).second) ++s.duplicates;
+    if (l.has_report && l.motion_timeouts > 0) ++s.lines_with_motion_timeouts;
+    if (l.undisturbed) {
+      ++s.undisturbed_lines;
+      twins.emplace(run_key(l), &l);
+    }
+  }
+  for (const ResultLine& l : lines) {
+    if (l.undisturbed) continue;
     GroupSummary& g = groups[{l.scenario, executive_rank(l.executive), l.executive}];
     g.scenario = l.scenario;
     g.executive = l.executive;
@@ -148,8 +233,9 @@ Summary summarize(std::vector<ResultLine> lines) {
     g.full_plans.push_back(double(l.full_plans));
     g.wall.push_back(l.wall_seconds);
     g.collision_checks.push_back(double(l.planning_collision_checks));
-    if (l.motion_timeouts > 0) ++s.lines_with_motion_timeouts;
     add_disturbances(g, l);
+    if (const auto twin = twins.find(run_key(l)); twin != twins.end())
+      add_extra_work(g, l, *twin->second);
   }
   for (auto& [key, g] : groups) {
     finish(g);
@@ -201,7 +287,9 @@ void print_summary(const Summary& s, std::ostream& out, bool markdown) {
   }
   table.print(out, markdown);
   const char* note = markdown ? "\n" : "";
-  out << note << s.lines << " runs. success: the scenario's expected outcome (expect: outcome:, "
+  out << note << s.lines - s.undisturbed_lines << " runs";
+  if (s.undisturbed_lines > 0) out << " (and " << s.undisturbed_lines << " undisturbed twins)";
+  out << ". success: the scenario's expected outcome (expect: outcome:, "
       << "goal_reached when none); time: simulated seconds to it, over successful runs; "
       << "CPU: planning CPU of a run (refinements and the motion planning of actions); "
       << "med: median; p95: nearest-rank 95th percentile.\n";
@@ -275,18 +363,12 @@ void print_summary(const Summary& s, std::ostream& out, bool markdown) {
     const GroupSummary* r = s.find(name, "replan");
     if (p == nullptr || r == nullptr) continue;
     any = true;
-    const auto ratio_of = [](const std::optional<double>& a, const std::optional<double>& b) {
-      return a && b && *b > 0 ? std::optional<double>(*a / *b) : std::nullopt;
-    };
     const std::optional<double> ratio = ratio_of(p->cpu_median, r->cpu_median);
     const std::optional<double> planner_ratio_after =
         ratio_of(p->planner_cpu_after_first_disturbance_median,
                  r->planner_cpu_after_first_disturbance_median);
     const std::optional<double> ratio_after =
         ratio_of(p->cpu_after_first_disturbance_median, r->cpu_after_first_disturbance_median);
-    const auto times = [](const std::optional<double>& v) {
-      return v ? format_number(v, 2) + "×" : "-";
-    };
     compare.add_row({name, percent(p->successes, p->runs), percent(r->successes, r->runs),
                      std::to_string(r->errors) + "/" + std::to_string(r->runs),
                      p->success_rate() >= r->success_rate() ? "yes" : "NO", times(ratio),
@@ -306,6 +388,7 @@ void print_summary(const Summary& s, std::ostream& out, bool markdown) {
         << "budget (" << s.lines_with_motion_timeouts << " of " << s.lines
         << " runs here: motion_timeouts in the result lines).\n";
   }
+  print_extra_work(s, out, markdown);
 }
 
 }  // namespace pabt::batch

@@ -58,17 +58,29 @@ struct GroupSummary {
   std::optional<double> collision_checks_median, planner_checks_after_first_disturbance_median,
       planner_ik_after_first_disturbance_median;
 
+  /// Paired with undisturbed twins (the same file, seed and executive run by `pabt batch
+  /// --without-disturbances`), over the seeds in which a disturbance fired and both runs gave
+  /// a report: what the disturbances added to the planner's work, run minus twin. PA-BT's
+  /// expansions of parts of the task not reached before the first disturbance cancel out here;
+  /// "after the first disturbance" counts them as the disturbance's.
+  std::vector<double> extra_planner_checks, extra_planner_ik, extra_planner_cpu;
+  std::optional<double> extra_planner_checks_median, extra_planner_ik_median,
+      extra_planner_cpu_median;
+
   /// Over the runs with a report: every event and fault that fired, by median firing time.
   std::vector<DisturbanceSummary> disturbances;
 };
 
 struct Summary {
-  std::vector<GroupSummary> groups;  ///< by scenario name, then pabt, replan, others
+  /// By scenario name, then pabt, replan, others; of the disturbed runs (undisturbed twins
+  /// only enter as the `extra_*` figures).
+  std::vector<GroupSummary> groups;
   std::size_t lines = 0;
+  std::size_t undisturbed_lines = 0;  ///< of `lines`, the undisturbed twins
   /// Lines with a motion query that failed on its time budget: their counts of collision checks
   /// depend on the machine's speed.
   std::size_t lines_with_motion_timeouts = 0;
-  /// Lines whose (file, scenario, seed, executive) came before: overlapping inputs.
+  /// Lines whose (file, scenario, seed, executive, undisturbed) came before: overlapping inputs.
   std::size_t duplicates = 0;
   const GroupSummary* find(const std::string& scenario, const std::string& executive) const;
 };

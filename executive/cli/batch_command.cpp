@@ -25,6 +25,7 @@ struct BatchArgs {
   std::optional<double> max_sim_time;
   std::string program;
   bool quiet = false;
+  bool without_disturbances = false;
 };
 
 // What the batch reads from a scenario before running it: its name and expected outcome.
@@ -58,8 +59,9 @@ int run_batch_command(const BatchArgs& a) {
   }
   const auto seeds = batch::parse_seed_range(a.seeds);
   const auto shard = batch::parse_shard(a.shard);
-  const auto jobs =
-      batch::shard_jobs(batch::make_jobs(files, seeds, batch::executives_for(a.executive)), shard);
+  const auto jobs = batch::shard_jobs(
+      batch::make_jobs(files, seeds, batch::executives_for(a.executive), a.without_disturbances),
+      shard);
 
   std::ofstream file;
   std::ostream* out = &std::cout;
@@ -127,6 +129,10 @@ void add_batch_command(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--program", a->program,
                   "The pabt executable that runs each job (default: this one)");
+  cmd->add_flag("--without-disturbances", a->without_disturbances,
+                "Run every job as its undisturbed twin: events and faults left out, every draw "
+                "kept (lines marked \"undisturbed\"; summarize pairs them with the disturbed "
+                "runs)");
   cmd->add_flag("--quiet,-q", a->quiet, "No progress on standard error");
   cmd->footer(
       "Each job runs as `pabt run FILE --seed S --executive E --report ...` in its own "

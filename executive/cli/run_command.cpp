@@ -18,13 +18,15 @@ struct RunArgs {
   std::optional<double> max_sim_time;
   bool svg = false;
   bool quiet = false;
+  bool without_disturbances = false;
   std::string executive = "pabt";
   std::string heuristic = "add";
   double weight = 1.0;
 };
 
 int run(const RunArgs& a) {
-  const executive::Scenario scenario = load(a.file, a.seed);
+  executive::Scenario scenario = load(a.file, a.seed);
+  if (a.without_disturbances) executive::remove_disturbances(scenario);
   executive::RunOptions options;
   options.executive =
       a.executive == "replan" ? executive::ExecutiveKind::Replan : executive::ExecutiveKind::Pabt;
@@ -81,6 +83,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-sim-time", args->max_sim_time, "Simulated-time limit in seconds")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", args->quiet, "Print only the summary");
+  cmd->add_flag("--without-disturbances", args->without_disturbances,
+                "Leave out the scenario's events and faults, everything else drawn from the seed "
+                "as it is (the run's undisturbed twin)");
   cmd->add_option("--executive", args->executive,
                   "pabt (grow the tree where it fails) or replan (the baseline: plan a complete "
                   "sequence, re-plan from scratch when it breaks)")

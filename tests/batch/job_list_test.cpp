@@ -29,6 +29,15 @@ TEST(JobList, FileThenSeedThenExecutive) {
     EXPECT_EQ(jobs[i].index, i);
 }
 
+TEST(JobList, UndisturbedTwinsAreMarkedJobByJob) {
+  for (const Job& j : three_by_three())
+    EXPECT_FALSE(j.undisturbed);
+  const auto twins = make_jobs({"a.yaml"}, {1, 2}, {"pabt", "replan"}, /*undisturbed=*/true);
+  ASSERT_EQ(twins.size(), 4u);
+  for (const Job& j : twins)
+    EXPECT_TRUE(j.undisturbed);
+}
+
 TEST(JobList, ShardsPartitionTheJobsAndKeepTheirIndices) {
   const auto jobs = three_by_three();
   for (std::size_t n = 1; n <= 5; ++n) {

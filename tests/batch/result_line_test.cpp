@@ -154,6 +154,25 @@ TEST(ResultLine, RoundTripsThroughJson) {
   EXPECT_NE(text.find(R"("error":null)"), std::string::npos);
 }
 
+TEST(ResultLine, AnUndisturbedTwinIsMarkedAndOlderLinesAreNot) {
+  Job twin = job();
+  twin.undisturbed = true;
+  const ResultLine a = result_from_report(twin, kReport, "goal_reached");
+  EXPECT_TRUE(a.undisturbed);
+  const std::string text = to_json_line(a);
+  EXPECT_NE(text.find(R"("undisturbed":true)"), std::string::npos) << text;
+  EXPECT_TRUE(parse_result_line(text).undisturbed);
+  EXPECT_TRUE(result_from_error(twin, "slip", "goal_reached", "boom", 0.0).undisturbed);
+  EXPECT_NE(to_json_line(result_from_report(job(), kReport, "goal_reached"))
+                .find(R"("undisturbed":false)"),
+            std::string::npos);
+  // A line written before the field existed is a disturbed run.
+  EXPECT_FALSE(
+      parse_result_line(
+          R"({"job":0,"scenario":"s","seed":1,"executive":"pabt","outcome":"goal_reached"})")
+          .undisturbed);
+}
+
 TEST(ResultLine, AnErrorLineHasNoMetrics) {
   const ResultLine e =
       result_from_error(job(), "slip", "goal_reached", "exit code 2: pabt: error: boom", 0.25);

@@ -134,6 +134,76 @@ TEST(Summary, TheTableAndTheComparison) {
   EXPECT_NE(md.find("| alpha | pabt | 5 | 80 % |"), std::string::npos) << md;
 }
 
+// Undisturbed twins (pabt batch --without-disturbances) pair with the disturbed runs of the same
+// file, seed and executive: alpha's PA-BT seeds 1 and 2 (disturbed: planner checks 80 and 200,
+// IK 5 and 9) and the baseline's seed 1 (3000 checks); seed 3 had no disturbance and does not
+// count; the twin of a run nobody made is left alone.
+std::vector<std::string> lines_with_twins() {
+  std::vector<std::string> out = all_lines();
+  const auto set = [](std::string line, const std::string& key, const std::string& value) {
+    const std::string field = "\"" + key + "\":";
+    const auto at = line.find(field);
+    if (at == std::string::npos) {
+      line.insert(1, field + value + ",");
+    } else {
+      const auto end = line.find_first_of(",}", at);
+      line.replace(at + field.size(), end - at - field.size(), value);
+    }
+    return line;
+  };
+  out[0] = set(set(set(out[0], "planner_collision_checks", "80"), "planner_ik_solves", "5"),
+               "planner_cpu_seconds", "0.008");
+  out[2] = set(set(set(out[2], "planner_collision_checks", "200"), "planner_ik_solves", "9"),
+               "planner_cpu_seconds", "0.010");
+  out[1] = set(set(set(out[1], "planner_collision_checks", "3000"), "planner_ik_solves", "40"),
+               "planner_cpu_seconds", "0.030");
+  const std::string twin =
+      R"("undisturbed":true,"outcome":"goal_reached","expected_outcome":"goal_reached","success":true,"error":null,"sim_time":9,"wall_seconds":0.1,"disturbances":[],)";
+  const auto twin_line = [&](int job, int seed, const char* executive, int checks, int ik,
+                             const char* cpu) {
+    return "{\"job\":" + std::to_string(job) + R"(,"scenario":"alpha","file":"a.yaml","seed":)" +
+           std::to_string(seed) + R"(,"executive":")" + executive + "\"," + twin +
+           "\"planner_collision_checks\":" + std::to_string(checks) +
+           ",\"planner_ik_solves\":" + std::to_string(ik) + ",\"planner_cpu_seconds\":" + cpu + "}";
+  };
+  out.push_back(twin_line(0, 1, "pabt", 60, 5, "0.006"));       // + 20 checks, + 0 IK, + 2 ms
+  out.push_back(twin_line(2, 2, "pabt", 240, 3, "0.004"));      // - 40 checks, + 6 IK, + 6 ms
+  out.push_back(twin_line(1, 1, "replan", 2000, 10, "0.010"));  // + 1000, + 30, + 20 ms
+  out.push_back(twin_line(4, 3, "pabt", 300, 0, "0.003"));      // seed 3: nothing fired
+  out.push_back(twin_line(20, 9, "pabt", 1, 1, "0.001"));       // no disturbed run
+  return out;
+}
+
+TEST(Summary, UndisturbedTwinsGiveWhatTheDisturbancesCost) {
+  const Summary s = summarize(lines_from(lines_with_twins(), "twins"));
+  EXPECT_EQ(s.lines, 13u);
+  EXPECT_EQ(s.undisturbed_lines, 5u);
+  EXPECT_EQ(s.duplicates, 0u) << "a twin is not a repeat of its run";
+  const GroupSummary* p = s.find("alpha", "pabt");
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->runs, 5u) << "twins stay out of the groups";
+  ASSERT_EQ(p->extra_planner_checks.size(), 2u);
+  EXPECT_DOUBLE_EQ(*p->extra_planner_checks_median, -10);  // of +20 and -40
+  EXPECT_DOUBLE_EQ(*p->extra_planner_ik_median, 3);
+  EXPECT_NEAR(*p->extra_planner_cpu_median, 0.004, 1e-12);
+  const GroupSummary* r = s.find("alpha", "replan");
+  ASSERT_EQ(r->extra_planner_checks.size(), 1u);
+  EXPECT_DOUBLE_EQ(*r->extra_planner_checks_median, 1000);
+  const std::string text = printed(s, true);
+  EXPECT_NE(text.find("| extra planner checks med pabt | replan | pabt / replan |"),
+            std::string::npos)
+      << text;
+  // Checks -10 against 1000, IK solves 3 against 30, CPU 4 ms against 20 ms.
+  EXPECT_NE(
+      text.find("| alpha | 2 / 1 | -10 | 1000 | -0.01× | 3 | 30 | 0.10× | 4.0 | 20.0 | 0.20× |"),
+      std::string::npos)
+      << text;
+  EXPECT_NE(text.find("8 runs (and 5 undisturbed twins)"), std::string::npos) << text;
+  // Without twins there is no such table.
+  EXPECT_EQ(printed(summarize(lines_from(all_lines(), "no_twins"))).find("extra planner"),
+            std::string::npos);
+}
+
 TEST(Summary, TheOrderOfTheLinesDoesNotMatter) {
   // Concatenated shards arrive in any order.
   auto shuffled = all_lines();

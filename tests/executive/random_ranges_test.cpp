@@ -95,6 +95,26 @@ TEST(RandomRanges, SameFileAndSeedGiveTheSameScenario) {
   EXPECT_EQ(drawn(load_with_seed(file, 7)), drawn(load_scenario(file, test_options())));
 }
 
+// `pabt run --without-disturbances`: the twin leaves out the events and faults of the scenario
+// the seed drew, and nothing else.
+TEST(RandomRanges, AnUndisturbedTwinKeepsEveryOtherDraw) {
+  const auto file = data_path("good/random.yaml");
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const Scenario s = load_with_seed(file, seed);
+    ASSERT_FALSE(s.world.faults.empty());
+    Scenario twin = s;
+    remove_disturbances(twin);
+    EXPECT_TRUE(twin.world.faults.empty());
+    EXPECT_TRUE(twin.world.events.empty());
+    const world::ObjectSpec& cube = twin.world.objects.at(0);
+    EXPECT_EQ(twin.world.robot.start.x, s.world.robot.start.x);
+    EXPECT_EQ(cube.position, s.world.objects.at(0).position);
+    EXPECT_EQ(cube.mass, s.world.objects.at(0).mass);
+    EXPECT_EQ(twin.goals.at(0).literal.to_string(), s.goals.at(0).literal.to_string());
+    EXPECT_EQ(twin.world.seed, s.world.seed);
+  }
+}
+
 TEST(RandomRanges, DifferentSeedsGiveDifferentScenarios) {
   const auto file = data_path("good/random.yaml");
   std::set<double> masses, xs;

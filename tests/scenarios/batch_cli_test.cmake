@@ -59,7 +59,7 @@ if(NOT serial STREQUAL parallel)
 endif()
 list(GET serial 0 first)
 list(GET serial 5 last)
-if(NOT first MATCHES "^\\{\"job\":0,\"scenario\":\"example_1_1\",\"file\":\"scenarios/example_1_1.yaml\",\"seed\":1,\"executive\":\"pabt\",\"outcome\":\"goal_reached\"")
+if(NOT first MATCHES "^\\{\"job\":0,\"scenario\":\"example_1_1\",\"file\":\"scenarios/example_1_1.yaml\",\"seed\":1,\"executive\":\"pabt\",\"undisturbed\":false,\"outcome\":\"goal_reached\"")
   message(FATAL_ERROR "unexpected first line: ${first}")
 endif()
 if(NOT last MATCHES "^\\{\"job\":5,\"scenario\":\"moving_obstacle\",.*\"seed\":3,")
@@ -196,6 +196,26 @@ endif()
 if(NOT any_error AND NOT rc EQUAL 0)
   message(FATAL_ERROR "no run failed but the batch exited with ${rc}")
 endif()
+
+# Undisturbed twins: the same jobs with the events and faults left out (every draw kept);
+# summarize pairs them with the disturbed runs.
+pabt_expect(0 ARGS batch scenarios/slip.yaml --seeds 1 --executive both --out ${WORK}/slip.jsonl
+            --quiet)
+pabt_expect(0 ARGS batch scenarios/slip.yaml --seeds 1 --executive both --without-disturbances
+            --out ${WORK}/slip_twins.jsonl --quiet)
+file(STRINGS ${WORK}/slip_twins.jsonl twins)
+list(LENGTH twins n)
+if(NOT n EQUAL 2)
+  message(FATAL_ERROR "expected 2 twin lines, got ${n}")
+endif()
+foreach(line IN LISTS twins)
+  if(NOT line MATCHES "\"undisturbed\":true" OR NOT line MATCHES "\"disturbances\":\\[\\]"
+     OR NOT line MATCHES "\"outcome\":\"goal_reached\"")
+    message(FATAL_ERROR "not an undisturbed twin that reached the goal: ${line}")
+  endif()
+endforeach()
+pabt_expect(0 ARGS summarize ${WORK}/slip.jsonl ${WORK}/slip_twins.jsonl
+            OUT_MATCH "extra planner checks med pabt[^\n]*\nslip +1 / 1 ")
 
 # Bad command lines: exit code 2.
 pabt_expect(2 ARGS batch scenarios/moving_obstacle.yaml --seeds 5..1 --out ${WORK}/x.jsonl ERR_MATCH "first seed is above the last")
