@@ -118,10 +118,6 @@ void add_extra_work(GroupSummary& g, const ResultLine& run, const ResultLine& tw
   g.extra_planner_cpu.push_back(run.planner_cpu_seconds - twin.planner_cpu_seconds);
 }
 
-}  // namespace
-
-namespace {
-
 std::optional<double> ratio_of(const std::optional<double>& a, const std::optional<double>& b) {
   return a && b && *b > 0 ? std::optional<double>(*a / *b) : std::nullopt;
 }
