@@ -85,7 +85,7 @@ ArmPlan plan_arm_path(std::span<const double> q_start, std::span<const double> q
   std::copy(q_goal.begin(), q_goal.end(), goal->as<ob::RealVectorStateSpace::StateType>()->values);
   setup.setStartAndGoalStates(start, goal);
 
-  const auto outcome = detail::solve_within_budget(setup, options, started);
+  const auto outcome = detail::solve_within_budget(setup, options, started, plan.states_checked);
   return detail::finish(std::move(plan), outcome, started,
                         [&](std::vector<std::vector<double>>& path) {
                           for (const ob::State* st : setup.getSolutionPath().getStates()) {

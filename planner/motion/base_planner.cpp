@@ -140,7 +140,7 @@ std::string problem_with_start(const Pose2& start, const PlanarBounds& bounds,
 // `plan` by reference: its `states_checked` is the counter the setup's checker increments.
 BasePlan solve(BaseSetup& s, BasePlan& plan, const PlanOptions& options,
                Clock::time_point started) {
-  const auto outcome = detail::solve_within_budget(s.setup, options, started);
+  const auto outcome = detail::solve_within_budget(s.setup, options, started, plan.states_checked);
   return detail::finish(std::move(plan), outcome, started, [&](std::vector<Pose2>& path) {
     for (const ob::State* st : s.setup.getSolutionPath().getStates())
       path.push_back(to_pose(st));

@@ -31,22 +31,29 @@ enum class Simplification {
 
 /// How one motion-planning query runs.
 struct PlanOptions {
-  /// Wall-clock budget for the whole query (input checks, planning, simplification), seconds.
-  /// A query that finds no path in it fails with `PlanFailure::NoPath`; it never runs longer
-  /// than this by more than one planner iteration.
+  /// Wall-clock budget for finding a path (input checks and planning), seconds. A query that
+  /// finds no path in it fails with `PlanFailure::NoPath`; its search never runs longer than
+  /// this by more than one planner iteration. Simplification is not part of it: see
+  /// `simplification_checks`.
   double time_budget = 0.5;
   /// Seeds every random draw of the query. Two queries with the same inputs and seed return
-  /// the same path, whatever ran between them, provided each finished inside its budget
-  /// (`MotionPlan::budget_exhausted` is false). 0 is treated as 1 (OMPL rejects a zero seed).
+  /// the same path, whatever ran between them, provided each found its path inside its time
+  /// budget. 0 is treated as 1 (OMPL rejects a zero seed).
   std::uint32_t seed = 1;
   /// The longest motion accepted between two validity checks: metres of base travel for the
   /// base planner, radians (Euclidean norm in joint space) for the arm planner. A callback
   /// that keeps a clearance of at least half this makes the continuous path safe.
   double resolution = 0.05;
   PlannerKind planner = PlannerKind::RRTConnect;
-  /// Applied with what remains of the budget after planning; a step that would start after
-  /// the budget is spent is skipped (`MotionPlan::budget_exhausted`).
+  /// Applied to the path found, until done or until `simplification_checks` is reached.
   Simplification simplification = Simplification::Full;
+  /// The most states simplification checks: no step of it starts once it has checked this
+  /// many (the step that crosses it finishes, so the path stays valid). A bound on work rather
+  /// than time, so that the path, and every count after it, is the same on any machine and
+  /// under any load. In the scenario library a Full simplification checks about 3 000 states
+  /// (median) and at most about 50 000 (a seven-joint arm at 2.5 mrad); at under 10 µs a
+  /// check, this bound costs under a second.
+  std::size_t simplification_checks = 100'000;
 };
 
 /// Why a query failed.
@@ -71,8 +78,9 @@ struct MotionPlan {
   std::vector<Waypoint> path;
   double planning_time = 0.0;      ///< seconds, the whole query
   std::size_t states_checked = 0;  ///< calls to the validity callback
-  bool simplified = false;         ///< the path went through the simplification asked for
-  bool budget_exhausted = false;   ///< the budget ended planning or cut simplification short
+  bool simplified = false;         ///< the path went through the simplification asked for (or as
+                                   ///< much of it as `PlanOptions::simplification_checks` allows)
+  bool budget_exhausted = false;   ///< the time budget ran out before a path was found
   PlanFailure failure = PlanFailure::None;
   std::string failure_reason;  ///< empty on success; a sentence for logs and run reports
 };

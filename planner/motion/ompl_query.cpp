@@ -96,7 +96,7 @@ std::string problem_with(const PlanOptions& options) {
 }
 
 SolveOutcome solve_within_budget(og::SimpleSetup& setup, const PlanOptions& options,
-                                 Clock::time_point started) {
+                                 Clock::time_point started, const std::size_t& states_checked) {
   SolveOutcome out;
   const std::string planner_name(to_string(options.planner));
   const double remaining = options.time_budget - seconds_since(started);
@@ -129,39 +129,34 @@ SolveOutcome solve_within_budget(og::SimpleSetup& setup, const PlanOptions& opti
   out.solved = true;
   if (options.simplification == Simplification::None) return out;
 
-  const double left = options.time_budget - seconds_since(started);
-  if (left <= 0.0) {
-    out.budget_exhausted = true;
-    return out;
-  }
   og::PathGeometric& path = setup.getSolutionPath();
   og::PathSimplifier& simplifier = *setup.getPathSimplifier();
-  const ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(left);
+  // Bounded by the states it checks, not by the clock: a path found inside the budget is then
+  // simplified the same way on any machine and under any load, so a seed repeats its paths and
+  // its counts. (With what a time budget leaves, a slow moment cut simplification at a
+  // different step, and the rest of the run went another way.)
+  const std::size_t checks_before = states_checked;
+  const ob::PlannerTerminationCondition enough(
+      [&] { return states_checked - checks_before >= options.simplification_checks; });
   if (options.simplification == Simplification::Shortcut) {
     // Each step checks every change it makes, so the path stays valid whenever we stop.
     const std::function<void()> steps[] = {
         [&] { simplifier.reduceVertices(path); }, [&] { simplifier.collapseCloseVertices(path); },
         [&] { simplifier.shortcutPath(path); }, [&] { simplifier.reduceVertices(path); }};
-    out.simplified = true;
     for (const auto& step : steps) {
-      if (ptc()) {
-        out.simplified = false;
-        out.budget_exhausted = true;
-        break;
-      }
+      if (enough()) break;
       step();
     }
+    out.simplified = true;
     return out;
   }
   const og::PathGeometric raw = path;
-  // atLeastOnce = false: no simplification step starts once the budget is spent.
-  if (simplifier.simplify(path, ptc, /*atLeastOnce=*/false)) {
+  // atLeastOnce = false: no simplification step starts once the bound is reached.
+  if (simplifier.simplify(path, enough, /*atLeastOnce=*/false)) {
     out.simplified = true;
   } else {
     path = raw;  // the simplifier could not repair what it did: keep the checked raw path
   }
-  // simplify() does not say whether it stopped for the budget or because it was done.
-  out.budget_exhausted = ptc();
   return out;
 }
 

@@ -72,10 +72,12 @@ struct SolveOutcome {
 };
 
 /// Gives `setup` the planner `options.planner`, solves with what remains of the budget that
-/// began at `started`, and simplifies the path (when asked) with what remains after that.
-/// Only an exact solution counts. On success the path is `setup.getSolutionPath()`.
+/// began at `started`, and simplifies the path (when asked) until it is done or has checked
+/// `options.simplification_checks` more states, as `states_checked` (the counter of the
+/// setup's `CountingChecker`) counts them. Only an exact solution counts. On success the path
+/// is `setup.getSolutionPath()`.
 SolveOutcome solve_within_budget(ompl::geometric::SimpleSetup& setup, const PlanOptions& options,
-                                 Clock::time_point started);
+                                 Clock::time_point started, const std::size_t& states_checked);
 
 /// `plan` as a failure, timed from `started`.
 template <class Waypoint>

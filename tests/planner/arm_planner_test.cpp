@@ -1,9 +1,11 @@
 // Arm motion planning in joint space: a path around a joint-space obstacle whose every
 // interpolated configuration is free; same seed, same path; an enclosed goal fails within the
-// budget; requests that cannot be planned fail at once with the right reason.
+// budget; simplification is bounded by the states it checks, not by the clock; requests that
+// cannot be planned fail at once with the right reason.
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -49,6 +51,17 @@ std::vector<Q> densify(const std::vector<Q>& path, double step) {
   }
   out.push_back(path.back());
   return out;
+}
+
+double path_length(const std::vector<Q>& path) {
+  double total = 0.0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    double s = 0.0;
+    for (std::size_t j = 0; j < path[i].size(); ++j)
+      s += std::pow(path[i + 1][j] - path[i][j], 2);
+    total += std::sqrt(s);
+  }
+  return total;
 }
 
 // The shoulder cannot swing through yaw 0 unless the shoulder is pitched up past 1.0 rad.
@@ -137,6 +150,54 @@ TEST_F(JointObstacle, BadRequestsFailAtOnceWithTheirReason) {
       plan_arm_path(start, Q{0.1, 0.0, 0.0, 0.0}, limits, validity(), options);
   EXPECT_EQ(goal_in_box.failure, PlanFailure::GoalInvalid);
   EXPECT_EQ(goal_in_box.states_checked, 2u);
+}
+
+// Simplification used to run with what the time budget left after planning, so a slow moment
+// cut it at another step and the path (and every count after it) depended on the machine.
+TEST_F(JointObstacle, SimplificationIsBoundedByWorkNotByTheClock) {
+  const ArmPlan relaxed = plan_arm_path(start, goal, limits, validity(), options);
+  ASSERT_TRUE(relaxed.success) << relaxed.failure_reason;
+
+  // Checks of 200 µs each: this query's search (about 900 checks) fits in 0.35 s with room to
+  // spare, its simplification (about 1 900 more) does not.
+  const auto fast = validity();
+  const ArmValidity slow = [&fast](std::span<const double> q) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+    while (std::chrono::steady_clock::now() < until) {
+    }
+    return fast(q);
+  };
+  PlanOptions tight = options;
+  tight.time_budget = 0.35;
+  const ArmPlan slowed = plan_arm_path(start, goal, limits, slow, tight);
+  ASSERT_TRUE(slowed.success) << slowed.failure_reason;
+  EXPECT_GT(slowed.planning_time, tight.time_budget) << "simplification outlasted the budget";
+  EXPECT_FALSE(slowed.budget_exhausted);
+  EXPECT_TRUE(slowed.simplified);
+  EXPECT_EQ(slowed.path, relaxed.path);
+  EXPECT_EQ(slowed.states_checked, relaxed.states_checked);
+}
+
+TEST_F(JointObstacle, SimplificationStopsAtItsCheckBound) {
+  PlanOptions raw = options;
+  raw.simplification = Simplification::None;
+  PlanOptions bounded = options;
+  bounded.simplification_checks = 300;
+  const ArmPlan unsimplified = plan_arm_path(start, goal, limits, validity(), raw);
+  const ArmPlan cut = plan_arm_path(start, goal, limits, validity(), bounded);
+  const ArmPlan full = plan_arm_path(start, goal, limits, validity(), options);
+  const ArmPlan cut_again = plan_arm_path(start, goal, limits, validity(), bounded);
+  ASSERT_TRUE(unsimplified.success && cut.success && full.success && cut_again.success);
+
+  EXPECT_GT(cut.states_checked, unsimplified.states_checked) << "it did simplify";
+  EXPECT_LT(cut.states_checked, full.states_checked) << "and stopped before it was done";
+  EXPECT_LE(path_length(full.path), path_length(cut.path));
+  EXPECT_LT(path_length(cut.path), path_length(unsimplified.path));
+  EXPECT_EQ(cut.path, cut_again.path) << "a bound on work is the same bound every time";
+  EXPECT_EQ(cut.path.front(), start);
+  EXPECT_EQ(cut.path.back(), goal);
+  for (const Q& q : densify(cut.path, 0.005))
+    ASSERT_GT(clearance(q), 0.0);
 }
 
 }  // namespace
