@@ -155,21 +155,28 @@ TEST_F(JointObstacle, BadRequestsFailAtOnceWithTheirReason) {
 // Simplification used to run with what the time budget left after planning, so a slow moment
 // cut it at another step and the path (and every count after it) depended on the machine.
 TEST_F(JointObstacle, SimplificationIsBoundedByWorkNotByTheClock) {
+  PlanOptions raw = options;
+  raw.simplification = Simplification::None;
+  const ArmPlan unsimplified = plan_arm_path(start, goal, limits, validity(), raw);
   const ArmPlan relaxed = plan_arm_path(start, goal, limits, validity(), options);
-  ASSERT_TRUE(relaxed.success) << relaxed.failure_reason;
+  ASSERT_TRUE(unsimplified.success && relaxed.success);
 
-  // Checks of 200 µs each: this query's search (about 900 checks) fits in 0.35 s with room to
-  // spare, its simplification (about 1 900 more) does not.
+  // The same query, whose checks take 200 µs each once the search's (as many as the query
+  // without simplification makes) are done: the search is as fast as before, well inside
+  // 0.1 s, and the simplification's 1 900 or so checks take about 0.4 s.
   const auto fast = validity();
-  const ArmValidity slow = [&fast](std::span<const double> q) {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
-    while (std::chrono::steady_clock::now() < until) {
+  std::size_t calls = 0;
+  const ArmValidity slow_after_search = [&](std::span<const double> q) {
+    if (++calls > unsimplified.states_checked) {
+      const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+      while (std::chrono::steady_clock::now() < until) {
+      }
     }
     return fast(q);
   };
   PlanOptions tight = options;
-  tight.time_budget = 0.35;
-  const ArmPlan slowed = plan_arm_path(start, goal, limits, slow, tight);
+  tight.time_budget = 0.1;
+  const ArmPlan slowed = plan_arm_path(start, goal, limits, slow_after_search, tight);
   ASSERT_TRUE(slowed.success) << slowed.failure_reason;
   EXPECT_GT(slowed.planning_time, tight.time_budget) << "simplification outlasted the budget";
   EXPECT_FALSE(slowed.budget_exhausted);
