@@ -426,14 +426,19 @@ bool ManipulationContext::reachable(std::string_view arm_name, std::string_view 
   std::string key = reach_key(arm_name, place);
   if (failures_here(key) >= kFailuresRefutingReach) return false;
   const auto held = sim_.held_object(arm_name);
-  key += "|" + held.value_or("");
+  const bool is_object = sim_.object_exists(place);
+  const bool every_family = is_object && bound_for_every_grasp_family(*arm, place, *point);
+  key += "|" + held.value_or("") + (every_family ? "|every family" : "");
   if (auto it = reach_cache_.find(key); it != reach_cache_.end() &&
                                         near_pose(it->second.base, base) &&
                                         (it->second.target - *point).norm() < 1e-3) {
     return it->second.reachable;
   }
   bool ok = false;
-  if (sim_.object_exists(place)) {
+  if (is_object && every_family) {
+    ok = !held && plan_grasp(*arm, place, base, GraspFamily::TopDown).has_value() &&
+         plan_grasp(*arm, place, base, GraspFamily::Side).has_value();
+  } else if (is_object) {
     ok = !held && plan_grasp(*arm, place, base).has_value();
   } else if (const Place* p = places_.find(place);
              p != nullptr && p->kind == PlaceKind::Placement) {
@@ -443,6 +448,14 @@ bool ManipulationContext::reachable(std::string_view arm_name, std::string_view 
   }
   reach_cache_.insert_or_assign(std::move(key), ReachCacheEntry{base, *point, ok});
   return ok;
+}
+
+bool ManipulationContext::bound_for_every_grasp_family(std::size_t arm, std::string_view place,
+                                                       const Eigen::Vector3d& point) const {
+  const Route* r = route(place);
+  return r != nullptr && r->every_grasp_family_arm == arm &&
+         (point - r->target).norm() <= Route::kTargetMoved &&
+         world::planar_distance(sim_.base_pose(), r->goal) > Route::kAtGoal;
 }
 
 void ManipulationContext::note_failed_reach(std::string_view arm, std::string_view place) {
@@ -487,8 +500,8 @@ bool ManipulationContext::bind_route(std::size_t arm, const std::string& place,
     return false;
   }
   const std::string& arm_name = sim_.robot().arm(arm).name;
-  const auto goals = sample_base_poses(arm, place, 1);
-  if (goals.empty()) {
+  const BaseGoals goals = sample_base_poses(arm, place, 1);
+  if (goals.poses.empty()) {
     if (why_not != nullptr) {
       *why_not = "no free base pose from which '" + arm_name + "' reaches '" + place + "'";
     }
@@ -498,19 +511,19 @@ bool ManipulationContext::bind_route(std::size_t arm, const std::string& place,
   if (sim_.object_exists(place)) ignore.add(place);
   if (const Place* p = places_.find(place); p != nullptr && !p->entity.empty())
     ignore.add(p->entity);
-  auto route = plan_route(goals.front(), ignore);
+  auto route = plan_route(goals.poses.front(), ignore);
   if (!route) {
     if (why_not != nullptr) *why_not = "no route to '" + place + "'";
     return false;
   }
   route->target = *point;
+  if (goals.every_grasp_family) route->every_grasp_family_arm = arm;
   set_route(place, std::move(*route));
   return true;
 }
 
-std::vector<world::Pose2> ManipulationContext::sample_base_poses(std::size_t arm,
-                                                                 std::string_view place,
-                                                                 std::size_t count) {
+BaseGoals ManipulationContext::sample_base_poses(std::size_t arm, std::string_view place,
+                                                 std::size_t count) {
   const auto point = place_point(place);
   if (!point) return {};
   world::IgnoreSet ignore;
@@ -559,9 +572,10 @@ std::vector<world::Pose2> ManipulationContext::sample_base_poses(std::size_t arm
     samples = planner::sample_base_poses(*point, free, reach, rng_, options);
   }
   stats_.planning_cpu_seconds += sw.cpu_seconds();
-  std::vector<world::Pose2> out;
+  BaseGoals out;
+  out.every_grasp_family = every_family && !samples.values.empty();
   for (const auto& s : samples.values)
-    out.push_back(s.base);
+    out.poses.push_back(s.base);
   return out;
 }
 
