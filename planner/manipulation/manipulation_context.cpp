@@ -141,18 +141,7 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
                                                      const world::IgnoreSet& ignore) {
   const world::Pose2 start = sim_.base_pose();
   const auto& floor = sim_.spec().physics;
-  const PlanarBounds whole_floor{floor.floor_min, floor.floor_max};
-  // First in the box around the start and the goal, grown by a margin for detours and clipped
-  // to the floor; over the whole floor only when no route is found in the box. A route's
-  // search then samples the part of the room the route can use, and its work does not grow
-  // with the size of the room (bench/README.md, "The work counted").
-  const Eigen::Vector2d from(start.x, start.y), to(goal.x, goal.y);
-  const Eigen::Vector2d margin = Eigen::Vector2d::Constant(params_.route_window_margin);
-  const PlanarBounds window{(from.cwiseMin(to) - margin).cwiseMax(whole_floor.min),
-                            (from.cwiseMax(to) + margin).cwiseMin(whole_floor.max)};
-  std::vector<PlanarBounds> search_areas{window};
-  if (window.min != whole_floor.min || window.max != whole_floor.max)
-    search_areas.push_back(whole_floor);
+  const PlanarBounds bounds{floor.floor_min, floor.floor_max};
   Stopwatch sw;
   const PlanningScope planning(*this);
   std::optional<Route> route;
@@ -181,25 +170,22 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
     const BaseValidity valid = [&](const world::Pose2& p) {
       return robot_free(p, q, on_the_way) || (at_an_end(p) && robot_free(p, q, at_ends));
     };
-    for (const PlanarBounds& area : search_areas) {
-      PlanOptions options;
-      options.time_budget = params_.motion_time_budget;
-      options.seed = next_query_seed();
-      // Twice as fine as `path_clear` sweeps the route: both check at discrete poses, and a
-      // route checked as coarsely could pass a thin contact (a gripper over a cube) between two
-      // of its checks that one of path_clear's then finds: an object "in the way" of a route
-      // planned around it.
-      options.resolution = 0.5 * params_.path_check_resolution;
-      ++stats_.base_plans;
-      const BasePlan plan = plan_base_path(start, goal, area, valid, options);
-      if (plan.success) {
-        route = Route{goal, plan.path};
-        break;
-      }
-      ++stats_.failed_plans;
-      if (plan.failure == PlanFailure::NoPath) ++stats_.timed_out_plans;
+    PlanOptions options;
+    options.time_budget = params_.motion_time_budget;
+    options.seed = next_query_seed();
+    // Twice as fine as `path_clear` sweeps the route: both check at discrete poses, and a route
+    // checked as coarsely could pass a thin contact (a gripper over a cube) between two of its
+    // checks that one of path_clear's then finds: an object "in the way" of a route planned
+    // around it.
+    options.resolution = 0.5 * params_.path_check_resolution;
+    ++stats_.base_plans;
+    const BasePlan plan = plan_base_path(start, goal, bounds, valid, options);
+    if (plan.success) {
+      route = Route{goal, plan.path};
+      break;
     }
-    if (route) break;
+    ++stats_.failed_plans;
+    if (plan.failure == PlanFailure::NoPath) ++stats_.timed_out_plans;
   }
   stats_.planning_cpu_seconds += sw.cpu_seconds();
   return route;
