@@ -7,7 +7,7 @@ description: >
   then the right arm lifts clear and tucks in turn. Before arm motions were checked per arm,
   every tuck of the left arm failed ("its start configuration touches the floor") and the robot
   never moved again.
-seed: 45
+seed: 47
 
 robot:
   urdf: robots/dual_arm.urdf
@@ -19,9 +19,7 @@ robot:
 floor: {min: [-4, -3], max: [4, 3]}
 
 objects:
-  # Where seed 45 puts the cube in arm_failure without its fault, to float precision (the world
-  # is single precision): the left arm's grasps here are marginal, and one ulp more changes the run.
-  - {name: cube, shape: box, size: [0.05, 0.05, 0.05], position: [-1.078894, 0.45851487, 0.025], color: green}
+  - {name: cube, shape: box, size: [0.05, 0.05, 0.05], position: [-1.06095, 0.28817, 0.025], color: green}
 
 regions:
   - {name: goal_zone, min: [2.0, -0.3, 0.0], max: [2.6, 0.3, 0.3]}

@@ -426,19 +426,14 @@ bool ManipulationContext::reachable(std::string_view arm_name, std::string_view 
   std::string key = reach_key(arm_name, place);
   if (failures_here(key) >= kFailuresRefutingReach) return false;
   const auto held = sim_.held_object(arm_name);
-  const bool is_object = sim_.object_exists(place);
-  const bool every_family = is_object && bound_for_every_grasp_family(*arm, place, *point);
-  key += "|" + held.value_or("") + (every_family ? "|every family" : "");
+  key += "|" + held.value_or("");
   if (auto it = reach_cache_.find(key); it != reach_cache_.end() &&
                                         near_pose(it->second.base, base) &&
                                         (it->second.target - *point).norm() < 1e-3) {
     return it->second.reachable;
   }
   bool ok = false;
-  if (is_object && every_family) {
-    ok = !held && plan_grasp(*arm, place, base, GraspFamily::TopDown).has_value() &&
-         plan_grasp(*arm, place, base, GraspFamily::Side).has_value();
-  } else if (is_object) {
+  if (sim_.object_exists(place)) {
     ok = !held && plan_grasp(*arm, place, base).has_value();
   } else if (const Place* p = places_.find(place);
              p != nullptr && p->kind == PlaceKind::Placement) {
@@ -448,14 +443,6 @@ bool ManipulationContext::reachable(std::string_view arm_name, std::string_view 
   }
   reach_cache_.insert_or_assign(std::move(key), ReachCacheEntry{base, *point, ok});
   return ok;
-}
-
-bool ManipulationContext::bound_for_every_grasp_family(std::size_t arm, std::string_view place,
-                                                       const Eigen::Vector3d& point) const {
-  const Route* r = route(place);
-  return r != nullptr && r->every_grasp_family_arm == arm &&
-         (point - r->target).norm() <= Route::kTargetMoved &&
-         world::planar_distance(sim_.base_pose(), r->goal) > Route::kAtGoal;
 }
 
 void ManipulationContext::note_failed_reach(std::string_view arm, std::string_view place) {
@@ -500,8 +487,8 @@ bool ManipulationContext::bind_route(std::size_t arm, const std::string& place,
     return false;
   }
   const std::string& arm_name = sim_.robot().arm(arm).name;
-  const BaseGoals goals = sample_base_poses(arm, place, 1);
-  if (goals.poses.empty()) {
+  const auto goals = sample_base_poses(arm, place, 1);
+  if (goals.empty()) {
     if (why_not != nullptr) {
       *why_not = "no free base pose from which '" + arm_name + "' reaches '" + place + "'";
     }
@@ -511,19 +498,19 @@ bool ManipulationContext::bind_route(std::size_t arm, const std::string& place,
   if (sim_.object_exists(place)) ignore.add(place);
   if (const Place* p = places_.find(place); p != nullptr && !p->entity.empty())
     ignore.add(p->entity);
-  auto route = plan_route(goals.poses.front(), ignore);
+  auto route = plan_route(goals.front(), ignore);
   if (!route) {
     if (why_not != nullptr) *why_not = "no route to '" + place + "'";
     return false;
   }
   route->target = *point;
-  if (goals.every_grasp_family) route->every_grasp_family_arm = arm;
   set_route(place, std::move(*route));
   return true;
 }
 
-BaseGoals ManipulationContext::sample_base_poses(std::size_t arm, std::string_view place,
-                                                 std::size_t count) {
+std::vector<world::Pose2> ManipulationContext::sample_base_poses(std::size_t arm,
+                                                                 std::string_view place,
+                                                                 std::size_t count) {
   const auto point = place_point(place);
   if (!point) return {};
   world::IgnoreSet ignore;
@@ -572,10 +559,9 @@ BaseGoals ManipulationContext::sample_base_poses(std::size_t arm, std::string_vi
     samples = planner::sample_base_poses(*point, free, reach, rng_, options);
   }
   stats_.planning_cpu_seconds += sw.cpu_seconds();
-  BaseGoals out;
-  out.every_grasp_family = every_family && !samples.values.empty();
+  std::vector<world::Pose2> out;
   for (const auto& s : samples.values)
-    out.poses.push_back(s.base);
+    out.push_back(s.base);
   return out;
 }
 
