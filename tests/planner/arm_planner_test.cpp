@@ -159,7 +159,8 @@ TEST_F(JointObstacle, SimplificationIsBoundedByWorkNotByTheClock) {
   raw.simplification = Simplification::None;
   const ArmPlan unsimplified = plan_arm_path(start, goal, limits, validity(), raw);
   const ArmPlan relaxed = plan_arm_path(start, goal, limits, validity(), options);
-  ASSERT_TRUE(unsimplified.success && relaxed.success);
+  ASSERT_TRUE(unsimplified.success) << unsimplified.failure_reason;
+  ASSERT_TRUE(relaxed.success) << relaxed.failure_reason;
 
   // The same query, whose checks take 200 µs each once the search's (as many as the query
   // without simplification makes) are done: the search is as fast as before, well inside
