@@ -75,7 +75,11 @@ std::vector<WorldAction::Step> MoveToAction::script() {
     }
     if (route == nullptr) return StepResult::fail("no route to '" + place_ + "' was bound");
     std::vector<world::Pose2> rest = ctx_.remaining_route(*route);
-    if (rest.empty()) {  // wandered off the route: re-plan to the same goal
+    // Re-plan to the same goal when the robot wandered off the route, and when the way back
+    // onto it runs into furniture: from a pose beside a doorway, turned away from it, the
+    // straight join to the next waypoint swept the doorway's wall (blocking_cube, seed 27
+    // with base poses drawn on the robot's side first), and the robot stood stuck against it.
+    if (rest.empty() || ctx_.furniture_in_the_way(rest, ignore_target(ctx_, place_))) {
       auto fresh = ctx_.plan_route(route->goal, ignore_target(ctx_, place_));
       if (!fresh) return StepResult::fail("no route to '" + place_ + "' from here");
       rest = fresh->path;

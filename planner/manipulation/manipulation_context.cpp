@@ -210,6 +210,23 @@ std::vector<world::Pose2> ManipulationContext::remaining_route(const Route& rout
   return rest;
 }
 
+std::optional<world::PathBlocker> ManipulationContext::furniture_in_the_way(
+    std::span<const world::Pose2> path, world::IgnoreSet ignore) const {
+  if (path.empty()) return std::nullopt;
+  ignore.add(world::BodyCategory::Object);  // path_clear's business, not the route's
+  ignore.add(world::BodyCategory::Mover);
+  const world::ArmJoints q = travel_configuration();
+  const world::CollisionScene& scene = sim_.collision_scene();
+  const double resolution = 0.5 * params_.path_check_resolution;  // as routes are planned
+  // A few bodies at most touch the base where it stands (a wall it was pushed against).
+  for (int guard = 0; guard < 4; ++guard) {
+    const auto touching = scene.first_base_path_blocker(path.first(1), q, ignore, resolution);
+    if (!touching) break;
+    ignore.add(touching->body);
+  }
+  return scene.first_base_path_blocker(path, q, ignore, resolution);
+}
+
 double ManipulationContext::distance_to_routes(const Eigen::Vector2d& point) const {
   double best = std::numeric_limits<double>::infinity();
   const world::Pose2 p{point.x(), point.y(), 0.0};

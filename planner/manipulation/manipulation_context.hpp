@@ -148,6 +148,13 @@ class ManipulationContext {
   /// waypoints after the route point nearest to it. Empty when the base is farther than
   /// `route_reuse_distance` from the route.
   std::vector<world::Pose2> remaining_route(const Route& route) const;
+  /// The first piece of furniture that the robot, as it drives (`travel_configuration`, held
+  /// objects with it), runs into along `path`, apart from `ignore` and what the base touches
+  /// where it stands now (the drive starts by leaving it); nullopt when there is none. A route
+  /// was planned around furniture from where the robot stood then, and with what it held
+  /// then: the stretch of `remaining_route` that joins the base's pose now to it was not.
+  std::optional<world::PathBlocker> furniture_in_the_way(std::span<const world::Pose2> path,
+                                                         world::IgnoreSet ignore) const;
   /// Planar distance from `point` to the nearest segment of any bound route (infinity when
   /// there is none): put-down spots keep clear of the ways the robot will drive.
   double distance_to_routes(const Eigen::Vector2d& point) const;

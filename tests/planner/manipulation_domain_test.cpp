@@ -567,6 +567,48 @@ TEST(PutDown, TucksEveryArmBeforeItsShortDrive) {
     EXPECT_NEAR((*left_when_driving)[i], ctx.travel_joints()[0][i], 1e-3) << "left joint " << i;
 }
 
+// A route is resumed from where the robot stands: the stretch that joins the base's pose to
+// the route was never planned. Here the robot stands beside a doorway (blocking_cube's walls),
+// within reach of the route that it was planned from the start to the goal zone, but turned
+// away from the doorway: driving the straight join to the next waypoint sweeps the doorway's
+// wall (blocking_cube seed 27, with base poses drawn on the robot's side first: the robot
+// stopped against the wall and every action after failed there). MoveTo re-plans instead.
+TEST(ResumedRoute, AJoinThatRunsIntoFurnitureIsRePlanned) {
+  world::SceneSpec spec = scene();
+  spec.objects.clear();
+  spec.events.clear();
+  spec.regions = {{"goal_zone", {1.8, -0.3, 0.0}, {2.4, 0.3, 0.3}}};
+  for (const double y : {-1.7, 1.7}) {
+    world::FurnitureSpec wall;
+    wall.name = y < 0 ? "wall_left" : "wall_right";
+    wall.size = {0.1, 2.6, 0.8};
+    wall.position = {0.0, y, 0.4};
+    spec.furniture.push_back(wall);
+  }
+  spec.robot.start = {-2.019, 0.435, 1.348};
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  const world::Pose2 goal{1.65, -0.4, 0.0};  // the zone's centre ahead, left, within reach
+  ctx.set_route("goal_zone", Route{goal, {{-2.2, 0.298, 0.0}, {0.639, -0.072, 0.262}, goal},
+                                   *ctx.place_point("goal_zone")});
+  const std::vector<world::Pose2> rest = ctx.remaining_route(*ctx.route("goal_zone"));
+  ASSERT_EQ(rest.size(), 3u) << "the robot stands within reach of the route: it is resumed";
+  const auto hit = ctx.furniture_in_the_way(rest, {});
+  ASSERT_TRUE(hit.has_value()) << "the join to the route sweeps the doorway's wall";
+  EXPECT_EQ(hit->body, "wall_right");
+  EXPECT_EQ(hit->segment, 0u) << "on the join, not on the route as planned";
+
+  bt::Tree tree{[&] { return sim.time(); }};
+  auto& move = tree.adopt(std::make_unique<MoveToAction>(ctx, 0, "goal_zone"),
+                          "MoveTo(arm, goal_zone)");
+  tree.set_root(move);
+  const ActionRun run = tick_until_done(tree, sim, 30.0);
+  ASSERT_EQ(status_name(run.last), "SUCCESS") << move.failure_reason();
+  EXPECT_LT(world::planar_distance(sim.base_pose(), goal), 0.05);
+  const world::Pose2 start = ctx.route("goal_zone")->path.front();
+  EXPECT_LT(world::planar_distance(start, spec.robot.start), 1e-9) << "re-planned from there";
+}
+
 struct MoverInTheWay : ::testing::Test {
   std::unique_ptr<world::Simulation> sim;
   std::unique_ptr<ManipulationContext> ctx;
