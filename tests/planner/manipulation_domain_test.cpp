@@ -589,7 +589,8 @@ TEST(ResumedRoute, AJoinThatRunsIntoFurnitureIsRePlanned) {
   world::Simulation sim{spec};
   ManipulationContext ctx{sim, DomainParams{}};
   const world::Pose2 goal{1.65, -0.4, 0.0};  // the zone's centre ahead, left, within reach
-  ctx.set_route("goal_zone", Route{goal, {{-2.2, 0.298, 0.0}, {0.639, -0.072, 0.262}, goal},
+  ctx.set_route("goal_zone", Route{goal,
+                                   {{-2.2, 0.298, 0.0}, {0.639, -0.072, 0.262}, goal},
                                    *ctx.place_point("goal_zone")});
   const std::vector<world::Pose2> rest = ctx.remaining_route(*ctx.route("goal_zone"));
   ASSERT_EQ(rest.size(), 3u) << "the robot stands within reach of the route: it is resumed";
@@ -599,8 +600,8 @@ TEST(ResumedRoute, AJoinThatRunsIntoFurnitureIsRePlanned) {
   EXPECT_EQ(hit->segment, 0u) << "on the join, not on the route as planned";
 
   bt::Tree tree{[&] { return sim.time(); }};
-  auto& move = tree.adopt(std::make_unique<MoveToAction>(ctx, 0, "goal_zone"),
-                          "MoveTo(arm, goal_zone)");
+  auto& move =
+      tree.adopt(std::make_unique<MoveToAction>(ctx, 0, "goal_zone"), "MoveTo(arm, goal_zone)");
   tree.set_root(move);
   const ActionRun run = tick_until_done(tree, sim, 30.0);
   ASSERT_EQ(status_name(run.last), "SUCCESS") << move.failure_reason();
