@@ -7,7 +7,7 @@ description: >
   then the right arm lifts clear and tucks in turn. Before arm motions were checked per arm,
   every tuck of the left arm failed ("its start configuration touches the floor") and the robot
   never moved again.
-seed: 47
+seed: 287
 
 robot:
   urdf: robots/dual_arm.urdf
@@ -19,7 +19,10 @@ robot:
 floor: {min: [-4, -3], max: [4, 3]}
 
 objects:
-  - {name: cube, shape: box, size: [0.05, 0.05, 0.05], position: [-1.06095, 0.28817, 0.025], color: green}
+  # Where seed 287 drew the cube from arm_failure's range (this scenario is arm_failure without
+  # its fault), to the last digit: the left arm's grasps there are marginal, and another
+  # position changes the run.
+  - {name: cube, shape: box, size: [0.05, 0.05, 0.05], position: [-1.0811416515608465, 0.29979774283595484, 0.025], color: green}
 
 regions:
   - {name: goal_zone, min: [2.0, -0.3, 0.0], max: [2.6, 0.3, 0.3]}

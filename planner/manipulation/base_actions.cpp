@@ -68,7 +68,7 @@ std::vector<WorldAction::Step> MoveToAction::script() {
   steps.push_back([this] {
     const Route* route = ctx_.route(place_);
     const auto point = ctx_.place_point(place_);
-    if (route != nullptr && point && (*point - route->target).norm() > 0.15) {
+    if (route != nullptr && point && (*point - route->target).norm() > Route::kTargetMoved) {
       std::string why;  // the target moved: bind a goal near where it is now
       if (!ctx_.bind_route(arm_, place_, &why)) return StepResult::fail(why);
       route = ctx_.route(place_);

@@ -18,7 +18,10 @@ struct DomainParams {
   double base_goal_min_radius = 0.30;  ///< base poses sampled this far from a target at least
   double base_goal_max_radius = 0.80;  ///< ... and at most
   double route_reuse_distance = 0.25;  ///< a route is resumed when the base is this close to it
-  double motion_time_budget = 0.5;     ///< seconds an OMPL query may search for a path
+  /// Metres around the box of a route's start and goal that its search may use before it
+  /// searches the whole floor: room for a detour around what stands between them.
+  double route_window_margin = 2.0;
+  double motion_time_budget = 0.5;  ///< seconds an OMPL query may search for a path
   int base_pose_tries = 150;
 
   // Arm motion.

@@ -141,7 +141,18 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
                                                      const world::IgnoreSet& ignore) {
   const world::Pose2 start = sim_.base_pose();
   const auto& floor = sim_.spec().physics;
-  const PlanarBounds bounds{floor.floor_min, floor.floor_max};
+  const PlanarBounds whole_floor{floor.floor_min, floor.floor_max};
+  // First in the box around the start and the goal, grown by a margin for detours and clipped
+  // to the floor; over the whole floor only when no route is found in the box. A route's
+  // search then samples the part of the room the route can use, and its work does not grow
+  // with the size of the room (bench/README.md, "The work counted").
+  const Eigen::Vector2d from(start.x, start.y), to(goal.x, goal.y);
+  const Eigen::Vector2d margin = Eigen::Vector2d::Constant(params_.route_window_margin);
+  const PlanarBounds window{(from.cwiseMin(to) - margin).cwiseMax(whole_floor.min),
+                            (from.cwiseMax(to) + margin).cwiseMin(whole_floor.max)};
+  std::vector<PlanarBounds> search_areas{window};
+  if (window.min != whole_floor.min || window.max != whole_floor.max)
+    search_areas.push_back(whole_floor);
   Stopwatch sw;
   const PlanningScope planning(*this);
   std::optional<Route> route;
@@ -159,14 +170,23 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
     return (start_touches && std::hypot(p.x - start.x, p.y - start.y) < kEndContactRadius) ||
            (goal_touches && std::hypot(p.x - goal.x, p.y - goal.y) < kEndContactRadius);
   };
-  // Around furniture and objects first; then around furniture only.
+  // Around furniture and objects first, then around furniture only; each in the window first.
+  struct Attempt {
+    bool avoid_objects;
+    PlanarBounds area;
+  };
+  std::vector<Attempt> attempts;
   for (const bool avoid_objects : {true, false}) {
+    for (const PlanarBounds& area : search_areas)
+      attempts.push_back({avoid_objects, area});
+  }
+  for (const Attempt& attempt : attempts) {
     world::IgnoreSet on_the_way;
     on_the_way.add(world::BodyCategory::Mover);
-    if (!avoid_objects) on_the_way.add(world::BodyCategory::Object);
+    if (!attempt.avoid_objects) on_the_way.add(world::BodyCategory::Object);
     world::IgnoreSet at_ends = ignore;
     at_ends.add(world::BodyCategory::Mover);
-    if (!avoid_objects) at_ends.add(world::BodyCategory::Object);
+    if (!attempt.avoid_objects) at_ends.add(world::BodyCategory::Object);
     const BaseValidity valid = [&](const world::Pose2& p) {
       return robot_free(p, q, on_the_way) || (at_an_end(p) && robot_free(p, q, at_ends));
     };
@@ -179,7 +199,7 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
     // around it.
     options.resolution = 0.5 * params_.path_check_resolution;
     ++stats_.base_plans;
-    const BasePlan plan = plan_base_path(start, goal, bounds, valid, options);
+    const BasePlan plan = plan_base_path(start, goal, attempt.area, valid, options);
     if (plan.success) {
       route = Route{goal, plan.path};
       break;
@@ -443,14 +463,19 @@ bool ManipulationContext::reachable(std::string_view arm_name, std::string_view 
   std::string key = reach_key(arm_name, place);
   if (failures_here(key) >= kFailuresRefutingReach) return false;
   const auto held = sim_.held_object(arm_name);
-  key += "|" + held.value_or("");
+  const bool is_object = sim_.object_exists(place);
+  const bool every_family = is_object && bound_for_every_grasp_family(*arm, place, *point);
+  key += "|" + held.value_or("") + (every_family ? "|every family" : "");
   if (auto it = reach_cache_.find(key); it != reach_cache_.end() &&
                                         near_pose(it->second.base, base) &&
                                         (it->second.target - *point).norm() < 1e-3) {
     return it->second.reachable;
   }
   bool ok = false;
-  if (sim_.object_exists(place)) {
+  if (every_family) {
+    ok = !held && plan_grasp(*arm, place, base, GraspFamily::TopDown).has_value() &&
+         plan_grasp(*arm, place, base, GraspFamily::Side).has_value();
+  } else if (is_object) {
     ok = !held && plan_grasp(*arm, place, base).has_value();
   } else if (const Place* p = places_.find(place);
              p != nullptr && p->kind == PlaceKind::Placement) {
@@ -460,6 +485,14 @@ bool ManipulationContext::reachable(std::string_view arm_name, std::string_view 
   }
   reach_cache_.insert_or_assign(std::move(key), ReachCacheEntry{base, *point, ok});
   return ok;
+}
+
+bool ManipulationContext::bound_for_every_grasp_family(std::size_t arm, std::string_view place,
+                                                       const Eigen::Vector3d& point) const {
+  const Route* r = route(place);
+  return r != nullptr && r->every_grasp_family_arm == arm &&
+         (point - r->target).norm() <= Route::kTargetMoved &&
+         world::planar_distance(sim_.base_pose(), r->goal) > Route::kAtGoal;
 }
 
 void ManipulationContext::note_failed_reach(std::string_view arm, std::string_view place) {
@@ -504,8 +537,8 @@ bool ManipulationContext::bind_route(std::size_t arm, const std::string& place,
     return false;
   }
   const std::string& arm_name = sim_.robot().arm(arm).name;
-  const auto goals = sample_base_poses(arm, place, 1);
-  if (goals.empty()) {
+  const BaseGoals goals = sample_base_poses(arm, place, 1);
+  if (goals.poses.empty()) {
     if (why_not != nullptr) {
       *why_not = "no free base pose from which '" + arm_name + "' reaches '" + place + "'";
     }
@@ -515,19 +548,19 @@ bool ManipulationContext::bind_route(std::size_t arm, const std::string& place,
   if (sim_.object_exists(place)) ignore.add(place);
   if (const Place* p = places_.find(place); p != nullptr && !p->entity.empty())
     ignore.add(p->entity);
-  auto route = plan_route(goals.front(), ignore);
+  auto route = plan_route(goals.poses.front(), ignore);
   if (!route) {
     if (why_not != nullptr) *why_not = "no route to '" + place + "'";
     return false;
   }
   route->target = *point;
+  if (goals.every_grasp_family) route->every_grasp_family_arm = arm;
   set_route(place, std::move(*route));
   return true;
 }
 
-std::vector<world::Pose2> ManipulationContext::sample_base_poses(std::size_t arm,
-                                                                 std::string_view place,
-                                                                 std::size_t count) {
+BaseGoals ManipulationContext::sample_base_poses(std::size_t arm, std::string_view place,
+                                                 std::size_t count) {
   const auto point = place_point(place);
   if (!point) return {};
   world::IgnoreSet ignore;
@@ -560,15 +593,19 @@ std::vector<world::Pose2> ManipulationContext::sample_base_poses(std::size_t arm
   const auto& floor = sim_.spec().physics;
   options.bounds = PlanarBounds{floor.floor_min, floor.floor_max};
   options.prefer_near = sim_.base_pose();
+  options.near_side_share = 0.5;
   options.count = count;
   options.max_tries = static_cast<std::size_t>(params_.base_pose_tries);
   Stopwatch sw;
   const PlanningScope planning(*this);
   // The search for a pose from which both families reach gets a third of the tries: when it
   // finds none in those, there is seldom one (a can too low for side grasps), and each of its
-  // tries costs two grasp tests.
+  // tries costs two grasp tests. It looks on the robot's side only: a pose from which one
+  // family reaches on this side is better than one for both beyond the object, to which the
+  // drive may pass the object and push it (a blocker in a doorway).
   BasePoseOptions every_family_options = options;
   every_family_options.max_tries = std::max<std::size_t>(1, options.max_tries / 3);
+  every_family_options.near_side_share = 1.0;
   auto samples = planner::sample_base_poses(*point, free, reach, rng_,
                                             every_family ? every_family_options : options);
   if (every_family && samples.values.empty()) {
@@ -576,9 +613,10 @@ std::vector<world::Pose2> ManipulationContext::sample_base_poses(std::size_t arm
     samples = planner::sample_base_poses(*point, free, reach, rng_, options);
   }
   stats_.planning_cpu_seconds += sw.cpu_seconds();
-  std::vector<world::Pose2> out;
+  BaseGoals out;
+  out.every_grasp_family = every_family && !samples.values.empty();
   for (const auto& s : samples.values)
-    out.push_back(s.base);
+    out.poses.push_back(s.base);
   return out;
 }
 

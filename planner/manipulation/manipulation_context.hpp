@@ -26,8 +26,27 @@ struct Route {
   world::Pose2 goal;
   std::vector<world::Pose2> path;  ///< from where the robot was when it was planned
   /// Where the place was when the goal was bound: an object that has moved since (thrown,
-  /// slipped, pushed) needs a new goal.
+  /// slipped, pushed) farther than `kTargetMoved` needs a new goal.
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  static constexpr double kTargetMoved = 0.15;  ///< metres
+  /// The goal was sampled for this arm so that every grasp family reaches the object from it
+  /// (`BaseGoals::every_grasp_family`). On the way to such a goal (farther than `kAtGoal`
+  /// from it, the object not moved), `reachable(arm, object)` asks for every family too:
+  /// otherwise the drive would stop at the first pose where one grasp reaches, and when that
+  /// grasp failed, the fallback to the other would have nothing to fall back on. At the goal
+  /// one family is enough, as everywhere else: the pose was sampled for both, but a grasp
+  /// found there can be marginal (a cube settling by 0.2 mm lost one), and failing the drive
+  /// at its end for it would cost a new base pose and route.
+  std::optional<std::size_t> every_grasp_family_arm{};
+  static constexpr double kAtGoal = 0.02;  ///< metres
+};
+
+/// Base poses from which an arm reaches a place, nearest to the robot first.
+struct BaseGoals {
+  std::vector<world::Pose2> poses;
+  /// Every grasp family of the arm reaches the object from each of them, not only one (a
+  /// place that is not an object: false).
+  bool every_grasp_family = false;
 };
 
 /// Which grasps an arm action may use.
@@ -183,8 +202,9 @@ class ManipulationContext {
   std::optional<ReachPlan> plan_release(std::size_t arm, const Eigen::Vector3d& centre,
                                         const world::Pose2& base);
   /// Whether `arm` (not broken) reaches `place` from the base's current pose: a grasp for an
-  /// object, a release at a placement, a release above a region's centre. Cached per base
-  /// pose and target, since conditions ask every tick.
+  /// object (of every grasp family while a route bound for that is driven: see
+  /// `Route::every_grasp_family_arm`), a release at a placement, a release above a region's
+  /// centre. Cached per base pose and target, since conditions ask every tick.
   bool reachable(std::string_view arm, std::string_view place);
   /// An attempt to reach `place` with `arm` from the base's current pose failed in execution
   /// (no grasp found, the motion hit something). After `kFailuresRefutingReach` such failures
@@ -202,9 +222,10 @@ class ManipulationContext {
   bool put_down_refuted_here(std::string_view object) const;
   static constexpr int kFailuresRefutingPutDown = 2;
 
-  /// Base poses around `target` from which `arm` reaches `place`, nearest to the robot first.
-  std::vector<world::Pose2> sample_base_poses(std::size_t arm, std::string_view place,
-                                              std::size_t count);
+  /// Base poses around `place` from which `arm` reaches it, nearest to the robot first: for
+  /// an object, poses from which every grasp family reaches if any are found, else poses from
+  /// which one does.
+  BaseGoals sample_base_poses(std::size_t arm, std::string_view place, std::size_t count);
   /// Binds a fresh base goal and route for reaching `place` with `arm` (the HBF binding of
   /// `MoveTo`); false, with `why_not`, when no base pose or no route exists.
   bool bind_route(std::size_t arm, const std::string& place, std::string* why_not = nullptr);
@@ -235,6 +256,11 @@ class ManipulationContext {
   std::uint32_t next_query_seed();
 
  private:
+  /// A route bound to `place` for every grasp family of `arm`, to an object that has not moved
+  /// since.
+  bool bound_for_every_grasp_family(std::size_t arm, std::string_view place,
+                                    const Eigen::Vector3d& point) const;
+
   struct ReachCacheEntry {
     world::Pose2 base;
     Eigen::Vector3d target;

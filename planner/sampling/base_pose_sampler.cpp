@@ -25,11 +25,19 @@ Samples<BasePoseSample> sample_base_poses(const Eigen::Vector3d& target,
   std::size_t out_of_bounds = 0, in_collision = 0, unreachable = 0;
   const double r2_min = options.min_radius * options.min_radius;
   const double r2_max = options.max_radius * options.max_radius;
+  const double near_direction =
+      options.prefer_near
+          ? std::atan2(options.prefer_near->y - target.y(), options.prefer_near->x - target.x())
+          : 0.0;
   while (out.values.size() < options.count && out.tries < options.max_tries) {
     ++out.tries;
     // Uniform over the annulus' area; `a` is the direction from the target to the base.
     const double r = std::sqrt(uniform(rng, r2_min, r2_max));
-    const double a = uniform(rng, -M_PI, M_PI);
+    const bool near_side =
+        options.prefer_near && static_cast<double>(out.tries) <=
+                                   options.near_side_share * static_cast<double>(options.max_tries);
+    const double a = near_side ? near_direction + uniform(rng, -0.5 * M_PI, 0.5 * M_PI)
+                               : uniform(rng, -M_PI, M_PI);
     const double jitter = uniform(rng, -options.heading_jitter, options.heading_jitter);
     const world::Pose2 base{target.x() + r * std::cos(a), target.y() + r * std::sin(a),
                             world::wrap_angle(a + M_PI + jitter)};

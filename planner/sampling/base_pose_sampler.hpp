@@ -31,6 +31,11 @@ struct BasePoseOptions {
   /// Rank the samples found by their planar distance to this pose (the robot's current pose),
   /// nearest first: a shorter drive. Without it, samples come in the order found.
   std::optional<world::Pose2> prefer_near{};
+  /// With `prefer_near`: the share of the tries, the first ones, that draw only directions
+  /// within 90 degrees of the one from the target to `prefer_near`: poses on the robot's side
+  /// of the target, so that the drive there need not pass the target (a blocker in a doorway)
+  /// to reach its far side. The other tries draw from the whole annulus; 0: all of them do.
+  double near_side_share = 0.0;
   std::size_t count = 1;        ///< how many base poses to return
   std::size_t max_tries = 100;  ///< candidates drawn at most
 };

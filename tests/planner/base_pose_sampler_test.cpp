@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "four_dof_arm.hpp"
@@ -96,6 +97,27 @@ TEST_F(TableScene, RanksSamplesByDistanceFromTheRobot) {
     EXPECT_LE(world::planar_distance(s.values[i].base, robot),
               world::planar_distance(s.values[i + 1].base, robot));
   }
+}
+
+// With a near-side share of 1, every try draws a direction within 90 degrees of the one from
+// the target to the robot: the robot, below the table, gets poses on its own side of the
+// target only (a drive to the far side would pass it), where without the share some come from
+// above it.
+TEST_F(TableScene, ANearSideShareDrawsPosesOnTheRobotsSideOfTheTarget) {
+  const Pose2 robot{1.6, -3.0, 0.0};
+  const auto far_side = [&](const BasePoseSample& s) { return s.base.y > target.y(); };
+  std::mt19937_64 rng(11);
+  const auto near = sample_base_poses(
+      target, base_free(), reach(), rng,
+      {.prefer_near = robot, .near_side_share = 1.0, .count = 8, .max_tries = 400});
+  ASSERT_EQ(near.values.size(), 8u) << near.failure_reason;
+  for (const auto& sample : near.values)
+    EXPECT_FALSE(far_side(sample)) << "(" << sample.base.x << ", " << sample.base.y << ")";
+  std::mt19937_64 same_rng(11);
+  const auto anywhere = sample_base_poses(target, base_free(), reach(), same_rng,
+                                          {.prefer_near = robot, .count = 8, .max_tries = 400});
+  ASSERT_EQ(anywhere.values.size(), 8u) << anywhere.failure_reason;
+  EXPECT_TRUE(std::any_of(anywhere.values.begin(), anywhere.values.end(), far_side));
 }
 
 TEST_F(TableScene, OutOfBoundsAndJitterAreHonoured) {

@@ -2,6 +2,7 @@
 // templates bind continuous parameters (HBF style) or say why they cannot; an arm motion that
 // a mover stops waits for it to pass instead of failing the action.
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -242,10 +243,64 @@ TEST(GraspFamilies, TheBasePoseForAnObjectIsOneFromWhichBothFamiliesReach) {
   world::Simulation sim{spec};
   ManipulationContext ctx{sim, DomainParams{}};
   sim.step(24);
-  const auto poses = ctx.sample_base_poses(0, "bottle", 1);
-  ASSERT_EQ(poses.size(), 1u);
+  const BaseGoals goals = ctx.sample_base_poses(0, "bottle", 1);
+  ASSERT_EQ(goals.poses.size(), 1u);
+  EXPECT_TRUE(goals.every_grasp_family);
+  const auto& poses = goals.poses;
   EXPECT_TRUE(ctx.plan_grasp(0, "bottle", poses[0], GraspFamily::TopDown).has_value());
   EXPECT_TRUE(ctx.plan_grasp(0, "bottle", poses[0], GraspFamily::Side).has_value());
+}
+
+// On the way to a base pose chosen so that both grasp families reach, `reachable` asks for
+// both: a drive that stopped at the first pose where only one reaches would leave the fallback
+// from a failed grasp to the other family nothing to fall back on. Without such a route, and at
+// its goal, one family is enough.
+TEST(GraspFamilies, OnTheWayToAPoseForBothFamiliesOneFamilyIsNotEnough) {
+  world::SceneSpec spec = scene();
+  world::ObjectSpec bottle;
+  bottle.name = "bottle";
+  bottle.shape = world::Shape::cylinder(0.025, 0.2);
+  bottle.position = {-1.0, 0.3, 0.1};
+  spec.objects = {bottle};
+  spec.events.clear();
+
+  // A start from which the top-down grasp reaches the bottle and the side grasp does not.
+  std::optional<world::Pose2> top_only;
+  {
+    spec.robot.start = {-2.0, 0.0, 0.0};
+    world::Simulation sim{spec};
+    ManipulationContext ctx{sim, DomainParams{}};
+    for (double r = 0.40; r <= 0.80 && !top_only; r += 0.05) {
+      for (double a = -M_PI; a < M_PI && !top_only; a += M_PI / 12) {
+        const world::Pose2 p{-1.0 + r * std::cos(a), 0.3 + r * std::sin(a),
+                             world::wrap_angle(a + M_PI)};
+        if (ctx.plan_grasp(0, "bottle", p, GraspFamily::TopDown) &&
+            !ctx.plan_grasp(0, "bottle", p, GraspFamily::Side)) {
+          top_only = p;
+        }
+      }
+    }
+  }
+  ASSERT_TRUE(top_only.has_value()) << "the premise: a pose from which only the top grasp reaches";
+
+  spec.robot.start = *top_only;
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  sim.step(24);
+  EXPECT_TRUE(ctx.reachable("arm", "bottle")) << "no route bound: one family is enough";
+  ASSERT_TRUE(ctx.bind_route(0, "bottle"));
+  const Route* route = ctx.route("bottle");
+  ASSERT_NE(route, nullptr);
+  ASSERT_EQ(route->every_grasp_family_arm, std::optional<std::size_t>{0});
+  ASSERT_GT(world::planar_distance(route->goal, sim.base_pose()), Route::kAtGoal);
+  EXPECT_FALSE(ctx.reachable("arm", "bottle")) << "on the way to the goal for both families";
+
+  const world::CommandId drive = sim.follow_base_path(route->path);
+  while (sim.command_status(drive).running())
+    sim.step();
+  ASSERT_TRUE(sim.command_status(drive).succeeded());
+  EXPECT_LE(world::planar_distance(route->goal, sim.base_pose()), Route::kAtGoal);
+  EXPECT_TRUE(ctx.reachable("arm", "bottle")) << "at the goal";
 }
 
 // The dual-arm robot's arms sit off the base's centre line. An object held tilted (a cube that
@@ -294,7 +349,7 @@ TEST(PlaceApproach, TheOffsetArmPutsDownACubeItHoldsTilted) {
   ASSERT_TRUE(run(sim.close_gripper("right")));
   ASSERT_EQ(sim.held_object("right"), "cube");
 
-  EXPECT_FALSE(ctx.sample_base_poses(1, "spot", 1).empty())
+  EXPECT_FALSE(ctx.sample_base_poses(1, "spot", 1).poses.empty())
       << "no base pose lets the right arm put the tilted cube down at the spot";
 }
 
