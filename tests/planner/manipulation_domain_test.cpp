@@ -228,18 +228,25 @@ TEST(GraspFamilies, AnyGraspFindsTheTopDownGraspOfATallCylinderWhenNoSideGraspWo
   EXPECT_TRUE(ctx.reachable("arm", "can"));
 }
 
-// Holding an object is a fallback over its grasp families. MoveTo's base pose is one from which
-// both reach when there is one, so that when the first grasp fails the second can still be
-// tried from where the robot stands.
-TEST(GraspFamilies, TheBasePoseForAnObjectIsOneFromWhichBothFamiliesReach) {
+// scene() with only a bottle (a 20 cm cylinder, 5 cm across) standing on the floor, and no
+// events: top-down and side grasps both reach it from some base poses, one of them from others.
+world::SceneSpec bottle_scene() {
   world::SceneSpec spec = scene();
-  spec.robot.start = {-2.0, 0.0, 0.0};
   world::ObjectSpec bottle;
   bottle.name = "bottle";
   bottle.shape = world::Shape::cylinder(0.025, 0.2);
   bottle.position = {-1.0, 0.3, 0.1};
   spec.objects = {bottle};
   spec.events.clear();
+  return spec;
+}
+
+// Holding an object is a fallback over its grasp families. MoveTo's base pose is one from which
+// both reach when there is one, so that when the first grasp fails the second can still be
+// tried from where the robot stands.
+TEST(GraspFamilies, TheBasePoseForAnObjectIsOneFromWhichBothFamiliesReach) {
+  world::SceneSpec spec = bottle_scene();
+  spec.robot.start = {-2.0, 0.0, 0.0};
   world::Simulation sim{spec};
   ManipulationContext ctx{sim, DomainParams{}};
   sim.step(24);
@@ -256,13 +263,7 @@ TEST(GraspFamilies, TheBasePoseForAnObjectIsOneFromWhichBothFamiliesReach) {
 // from a failed grasp to the other family nothing to fall back on. Without such a route, and at
 // its goal, one family is enough.
 TEST(GraspFamilies, OnTheWayToAPoseForBothFamiliesOneFamilyIsNotEnough) {
-  world::SceneSpec spec = scene();
-  world::ObjectSpec bottle;
-  bottle.name = "bottle";
-  bottle.shape = world::Shape::cylinder(0.025, 0.2);
-  bottle.position = {-1.0, 0.3, 0.1};
-  spec.objects = {bottle};
-  spec.events.clear();
+  world::SceneSpec spec = bottle_scene();
 
   // A start from which the top-down grasp reaches the bottle and the side grasp does not.
   std::optional<world::Pose2> top_only;
