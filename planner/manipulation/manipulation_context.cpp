@@ -625,7 +625,7 @@ BaseGoals ManipulationContext::sample_base_poses(std::size_t arm, std::string_vi
 bool ManipulationContext::arm_config_free(std::size_t arm, const world::Pose2& base,
                                           std::span<const double> q,
                                           const world::IgnoreSet& ignore) {
-  if (planning_depth_ > 0) ++stats_.planning_work.collision_checks;
+  count_collision_check();
   world::ArmJoints all = sim_.joints();
   all[arm].assign(q.begin(), q.end());
   return !sim_.collision_scene().arm_config_collision(arm, base, all, ignore);
@@ -633,13 +633,13 @@ bool ManipulationContext::arm_config_free(std::size_t arm, const world::Pose2& b
 
 bool ManipulationContext::robot_free(const world::Pose2& base, const world::ArmJoints& q,
                                      const world::IgnoreSet& ignore) {
-  if (planning_depth_ > 0) ++stats_.planning_work.collision_checks;
+  count_collision_check();
   // Held objects move with their grippers in this query (world/collision_scene.hpp).
   return sim_.collision_scene().robot_config_free(base, q, ignore);
 }
 
 bool ManipulationContext::base_pose_free(const world::Pose2& pose, const world::IgnoreSet& ignore) {
-  if (planning_depth_ > 0) ++stats_.planning_work.collision_checks;
+  count_collision_check();
   return sim_.collision_scene().base_pose_free(pose, ignore);
 }
 
