@@ -24,16 +24,6 @@ bool at_travel(ManipulationContext& ctx, std::size_t arm) {
   return true;
 }
 
-// The place's object, which the base may touch on arrival.
-world::IgnoreSet ignore_target(ManipulationContext& ctx, const std::string& place) {
-  world::IgnoreSet ignore;
-  if (ctx.sim().object_exists(place)) ignore.add(place);
-  if (const Place* p = ctx.places().find(place); p != nullptr && !p->entity.empty()) {
-    ignore.add(p->entity);
-  }
-  return ignore;
-}
-
 }  // namespace
 
 // Arms that are out go first: an action halted at its grasp leaves that gripper on the floor,
@@ -79,8 +69,9 @@ std::vector<WorldAction::Step> MoveToAction::script() {
     // onto it runs into furniture: from a pose beside a doorway, turned away from it, the
     // straight join to the next waypoint swept the doorway's wall (blocking_cube, seed 27
     // with base poses drawn on the robot's side first), and the robot stood stuck against it.
-    if (rest.empty() || ctx_.furniture_in_the_way(rest, ignore_target(ctx_, place_))) {
-      auto fresh = ctx_.plan_route(route->goal, ignore_target(ctx_, place_));
+    const world::IgnoreSet place_bodies = ctx_.place_bodies(place_);
+    if (rest.empty() || ctx_.furniture_in_the_way(rest, place_bodies)) {
+      auto fresh = ctx_.plan_route(route->goal, place_bodies);
       if (!fresh) return StepResult::fail("no route to '" + place_ + "' from here");
       rest = fresh->path;
       ctx_.set_route(place_, std::move(*fresh));
@@ -110,7 +101,7 @@ std::vector<WorldAction::Step> GoToAction::script() {
     } else {
       return StepResult::fail("unknown place '" + place_ + "'");
     }
-    auto route = ctx_.plan_route(goal, ignore_target(ctx_, place_));
+    auto route = ctx_.plan_route(goal, ctx_.place_bodies(place_));
     if (!route) return StepResult::fail("no route to '" + place_ + "'");
     return drive(ctx_, route->path);
   });

@@ -126,6 +126,14 @@ std::optional<Eigen::Vector3d> ManipulationContext::place_point(std::string_view
   return std::nullopt;
 }
 
+world::IgnoreSet ManipulationContext::place_bodies(std::string_view place) const {
+  world::IgnoreSet bodies;
+  if (sim_.object_exists(place)) bodies.add(place);
+  if (const Place* p = places_.find(place); p != nullptr && !p->entity.empty())
+    bodies.add(p->entity);
+  return bodies;
+}
+
 // ---- routes -------------------------------------------------------------------------------
 
 void ManipulationContext::set_route(std::string_view place, Route route) {
@@ -264,15 +272,11 @@ std::optional<world::PathBlocker> ManipulationContext::route_blocker(std::string
   std::vector<world::Pose2> path = remaining_route(*r);
   if (path.empty()) path = r->path;  // off the route: judge the route as planned
   if (path.size() < 2) return std::nullopt;
-  world::IgnoreSet ignore;
+  world::IgnoreSet ignore = place_bodies(place);
   ignore.add(world::BodyCategory::Furniture);  // the route was planned around it
   for (const auto& arm : sim_.robot().arms()) {
     if (auto held = sim_.held_object(arm.name)) ignore.add(*held);
   }
-  if (const Place* p = places_.find(place); p != nullptr && !p->entity.empty()) {
-    ignore.add(p->entity);
-  }
-  if (sim_.object_exists(place)) ignore.add(place);
   // With the arms as they will be on the drive (tucked), not as they are now: an arm still out
   // from a put-down sweeps wider than the robot that drives, and "blocks" the route with a
   // cube it would pass.
@@ -544,11 +548,7 @@ bool ManipulationContext::bind_route(std::size_t arm, const std::string& place,
     }
     return false;
   }
-  world::IgnoreSet ignore;
-  if (sim_.object_exists(place)) ignore.add(place);
-  if (const Place* p = places_.find(place); p != nullptr && !p->entity.empty())
-    ignore.add(p->entity);
-  auto route = plan_route(goals.poses.front(), ignore);
+  auto route = plan_route(goals.poses.front(), place_bodies(place));
   if (!route) {
     if (why_not != nullptr) *why_not = "no route to '" + place + "'";
     return false;

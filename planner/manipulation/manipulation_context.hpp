@@ -150,6 +150,9 @@ class ManipulationContext {
   std::optional<Eigen::Vector3d> place_point(std::string_view place) const;
   /// True for names of objects, regions, the charger or bound places.
   bool is_place(std::string_view place) const;
+  /// The bodies a place stands for (its object, or the region or furniture of a bound
+  /// place): reaching the place may touch them, so routes to it and sweeps of them ignore them.
+  world::IgnoreSet place_bodies(std::string_view place) const;
 
   // ---- routes -----------------------------------------------------------------------------
 
