@@ -263,6 +263,11 @@ class ManipulationContext {
   /// since.
   bool bound_for_every_grasp_family(std::size_t arm, std::string_view place,
                                     const Eigen::Vector3d& point) const;
+  /// Counts one configuration checked against the world as planning work, inside a
+  /// `PlanningScope` only: conditions ticked and actions checking as they run are not planning.
+  void count_collision_check() {
+    if (planning_depth_ > 0) ++stats_.planning_work.collision_checks;
+  }
 
   struct ReachCacheEntry {
     world::Pose2 base;
@@ -288,11 +293,6 @@ class ManipulationContext {
   world::ArmJoints travel_joints_;
   MotionStats stats_;
   int planning_depth_ = 0;  ///< open `PlanningScope`s
-  /// Counts one configuration checked against the world as planning work, inside a
-  /// `PlanningScope` only: conditions ticked and actions checking as they run are not planning.
-  void count_collision_check() {
-    if (planning_depth_ > 0) ++stats_.planning_work.collision_checks;
-  }
   std::uint32_t query_counter_ = 0;
 };
 
