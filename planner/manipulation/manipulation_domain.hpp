@@ -31,24 +31,27 @@ struct PredicateInfo {
 /// | `absent(object)` | the object is not in the world (removed by someone else) |
 std::vector<PredicateInfo> manipulation_vocabulary();
 
+// A table, one row per line: clang-format would reflow it.
+// clang-format off
 /// The built-in manipulation domain over `ctx` (which must outlive it): the predicates above,
 /// bound to the simulation, and the action templates
 ///
 /// | template | achieves | needs |
 /// |---|---|---|
 /// | `MoveTo(arm, place)` | `reachable(arm, place)` | `path_clear(place)` |
-/// | `Pick(arm, object)` | `holding(arm, object)` | `arm_ok`, `hand_empty(arm)`, `reachable(arm,
-/// object)` | | `Place(arm, object, region#n)` | `in_region(object, region)` | `arm_ok`,
-/// `holding(arm, object)`, `reachable(arm, region#n)` | | `PutDown(arm, object)` |
-/// `hand_empty(arm)` | `holding(arm, object)` | | `MoveAside(arm, object, place)` |
-/// `path_clear(place)` | `arm_ok`, `holding(arm, object)` | | `PushAside(object, place)` |
-/// `path_clear(place)` | `robot_at(push(object))` | | `WaitUntilClear(place)` | `path_clear(place)`
-/// (a mover crosses) | — | | `GoTo(place)` | `robot_at(place)` | — | | `Recharge` | `battery_ok` |
-/// `robot_at(charger)` |
+/// | `Pick(arm, object)` | `holding(arm, object)` | `arm_ok`, `hand_empty(arm)`, `reachable(arm, object)` |
+/// | `Place(arm, object, region#n)` | `in_region(object, region)` | `arm_ok`, `holding(arm, object)`, `reachable(arm, region#n)` |
+/// | `PutDown(arm, object)` | `hand_empty(arm)` | `holding(arm, object)` |
+/// | `MoveAside(arm, object, place)` | `path_clear(place)` | `arm_ok`, `holding(arm, object)` |
+/// | `PushAside(object, place)` | `path_clear(place)` | `robot_at(push(object))` |
+/// | `WaitUntilClear(place)` | `path_clear(place)` (a mover crosses) | — |
+/// | `GoTo(place)` | `robot_at(place)` | — |
+/// | `Recharge` | `battery_ok` | `robot_at(charger)` |
 ///
 /// Continuous parameters are bound when a template is instantiated, HBF style: base poses
 /// from which the arm reaches the place (IK over the URDF chain), routes (OMPL over the FCL
 /// scene), placements that are free in the region, push starts beside the blocking object.
+// clang-format on
 Domain make_manipulation_domain(ManipulationContext& ctx);
 
 }  // namespace pabt::planner::manipulation
