@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace pabt::planner::manipulation {
@@ -21,7 +22,17 @@ struct DomainParams {
   /// Metres around the box of a route's start and goal that its search may use before it
   /// searches the whole floor: room for a detour around what stands between them.
   double route_window_margin = 2.0;
-  double motion_time_budget = 0.5;  ///< seconds an OMPL query may search for a path
+  /// States an OMPL query may check in its search for a path: what a query that finds none
+  /// costs (a sampling planner cannot prove there is none, so it searches until its budget
+  /// runs out). A bound of work, so that such a query, and the run after it, repeats on any
+  /// machine. In the scenario library (seeds 1–20, 3 208 searches that succeeded) a search
+  /// that succeeds checks about 320 states (median) and 4 600 at the 99th percentile; three
+  /// checked 46 000–50 000, with a dual-arm robot. The ones that find none are
+  /// blocking_cube's, about two a run.
+  std::size_t motion_search_checks = 50'000;
+  /// Seconds an OMPL query may search: a backstop for a machine too slow to check
+  /// `motion_search_checks` states in it (they take about 0.35 s here).
+  double motion_time_budget = 2.0;
   int base_pose_tries = 150;
 
   // Arm motion.

@@ -200,6 +200,7 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
     };
     PlanOptions options;
     options.time_budget = params_.motion_time_budget;
+    options.search_checks = params_.motion_search_checks;
     options.seed = next_query_seed();
     // Twice as fine as `path_clear` sweeps the route: both check at discrete poses, and a route
     // checked as coarsely could pass a thin contact (a gripper over a cube) between two of its
@@ -213,7 +214,7 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
       break;
     }
     ++stats_.failed_plans;
-    if (plan.failure == PlanFailure::NoPath) ++stats_.timed_out_plans;
+    if (plan.out_of_time) ++stats_.timed_out_plans;
   }
   stats_.planning_cpu_seconds += sw.cpu_seconds();
   return route;
@@ -676,6 +677,7 @@ std::vector<std::vector<double>> ManipulationContext::arm_path(std::size_t arm,
   const PlanningScope planning(*this);
   PlanOptions options;
   options.time_budget = params_.motion_time_budget;
+  options.search_checks = params_.motion_search_checks;
   options.seed = next_query_seed();
   options.resolution = check_resolution;
   ++stats_.arm_plans;
@@ -686,7 +688,7 @@ std::vector<std::vector<double>> ManipulationContext::arm_path(std::size_t arm,
   stats_.planning_cpu_seconds += sw.cpu_seconds();
   if (!plan.success) {
     ++stats_.failed_plans;
-    if (plan.failure == PlanFailure::NoPath) ++stats_.timed_out_plans;
+    if (plan.out_of_time) ++stats_.timed_out_plans;
     if (why_not != nullptr) {
       world::ArmJoints q = sim_.joints();
       auto hit = [&](std::span<const double> at) {

@@ -77,9 +77,11 @@ struct MotionStats {
   std::size_t base_plans = 0;
   std::size_t arm_plans = 0;
   std::size_t failed_plans = 0;
-  /// Failed queries that searched until their time budget ran out (`PlanFailure::NoPath`):
-  /// how many states they checked depends on the machine's speed, so a run with one does not
-  /// repeat `planning_work.collision_checks` exactly (its trajectory, it does).
+  /// Failed queries that the clock ended (`MotionPlan::out_of_time`): the time budget, a
+  /// backstop, ran out before `DomainParams::motion_search_checks` did. How many states they
+  /// checked depends on the machine's speed, so a run with one may not repeat its counts, or
+  /// what it did after that query, exactly. Queries that fail on the bound of checks are in
+  /// `failed_plans` alone.
   std::size_t timed_out_plans = 0;
   std::size_t ik_queries = 0;
   double planning_cpu_seconds = 0.0;

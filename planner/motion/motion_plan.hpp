@@ -36,9 +36,17 @@ struct PlanOptions {
   /// this by more than one planner iteration. Simplification is not part of it: see
   /// `simplification_checks`.
   double time_budget = 0.5;
+  /// The most states the search for a path may check; 0: no bound, the search ends on
+  /// `time_budget` alone. A query that has checked this many without a path fails with
+  /// `PlanFailure::NoPath`, the same way on any machine and under any load: a sampling planner
+  /// cannot prove that there is no path, so a query that has none runs to its budget, and a
+  /// budget of work makes what it checked (and every count after it) repeat. With a bound set,
+  /// `time_budget` is the backstop for a machine too slow to reach it.
+  std::size_t search_checks = 0;
   /// Seeds every random draw of the query. Two queries with the same inputs and seed return
-  /// the same path, whatever ran between them, provided each found its path inside its time
-  /// budget. 0 is treated as 1 (OMPL rejects a zero seed).
+  /// the same path, whatever ran between them, provided neither search was ended by the clock
+  /// (it found its path, or checked `search_checks` states, inside its time budget). 0 is
+  /// treated as 1 (OMPL rejects a zero seed).
   std::uint32_t seed = 1;
   /// The longest motion accepted between two validity checks: metres of base travel for the
   /// base planner, radians (Euclidean norm in joint space) for the arm planner. A callback
@@ -62,7 +70,7 @@ enum class PlanFailure {
   InvalidRequest,  ///< bad bounds, limits, sizes or options; nothing was planned
   StartInvalid,    ///< the start is out of bounds or in collision
   GoalInvalid,     ///< the goal (every sampled goal of a region) is out of bounds or in collision
-  NoPath,          ///< no path was found within the time budget
+  NoPath,          ///< no path was found within the search's budget (`search_checks` or time)
 };
 
 std::string_view to_string(PlanFailure failure);
@@ -80,7 +88,11 @@ struct MotionPlan {
   std::size_t states_checked = 0;  ///< calls to the validity callback
   bool simplified = false;         ///< the path went through the simplification asked for (or as
                                    ///< much of it as `PlanOptions::simplification_checks` allows)
-  bool budget_exhausted = false;   ///< the time budget ran out before a path was found
+  bool budget_exhausted = false;   ///< the search's budget (`search_checks` or the time budget)
+                                   ///< ran out before a path was found
+  /// It was the time budget that ran out: how many states the search checked, and so every
+  /// count after it, depends on the machine's speed and load.
+  bool out_of_time = false;
   PlanFailure failure = PlanFailure::None;
   std::string failure_reason;  ///< empty on success; a sentence for logs and run reports
 };

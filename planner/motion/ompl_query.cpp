@@ -78,6 +78,26 @@ std::string seconds_text(double s) {
   return out.str();
 }
 
+// The search has checked its `search_checks` states (a bound is set).
+bool checked_enough(const PlanOptions& options, std::size_t checks_before,
+                    const std::size_t& states_checked) {
+  return options.search_checks > 0 && states_checked - checks_before >= options.search_checks;
+}
+
+// Ends the search when `remaining` seconds have passed or it has checked its `search_checks`
+// states, whichever comes first. OMPL asks it once per planner iteration, so the search may
+// check one iteration's states past the bound: the same ones on every run.
+ob::PlannerTerminationCondition search_termination(const PlanOptions& options, double remaining,
+                                                   const std::size_t& checks_before,
+                                                   const std::size_t& states_checked) {
+  const ob::PlannerTerminationCondition on_time = ob::timedPlannerTerminationCondition(remaining);
+  if (options.search_checks == 0) return on_time;
+  return ob::plannerOrTerminationCondition(
+      on_time, ob::PlannerTerminationCondition([&options, &checks_before, &states_checked] {
+        return checked_enough(options, checks_before, states_checked);
+      }));
+}
+
 }  // namespace
 
 SeededOmplSession::SeededOmplSession(std::uint32_t seed) : lock_(query_mutex()) {
@@ -101,15 +121,17 @@ SolveOutcome solve_within_budget(og::SimpleSetup& setup, const PlanOptions& opti
   const std::string planner_name(to_string(options.planner));
   const double remaining = options.time_budget - seconds_since(started);
   if (remaining <= 0.0) {
-    out.budget_exhausted = true;
+    out.budget_exhausted = out.out_of_time = true;
     out.failure_reason = "the time budget of " + seconds_text(options.time_budget) +
                          " was spent before planning began";
     return out;
   }
+  const std::size_t checks_before_search = states_checked;
   ob::PlannerStatus status;
   try {
     setup.setPlanner(make_planner(options.planner, setup.getSpaceInformation()));
-    status = setup.solve(ob::timedPlannerTerminationCondition(remaining));
+    status =
+        setup.solve(search_termination(options, remaining, checks_before_search, states_checked));
   } catch (const ompl::Exception& e) {
     out.invalid_request = true;
     out.failure_reason = planner_name + " refused the problem: " + e.what();
@@ -120,10 +142,18 @@ SolveOutcome solve_within_budget(og::SimpleSetup& setup, const PlanOptions& opti
   if (!setup.haveExactSolutionPath()) {
     out.budget_exhausted =
         status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
-    out.failure_reason = out.budget_exhausted
-                             ? "no collision-free path found within the time budget of " +
-                                   seconds_text(options.time_budget) + " (" + planner_name + ")"
-                             : planner_name + " failed: " + status.asString();
+    out.out_of_time =
+        out.budget_exhausted && !checked_enough(options, checks_before_search, states_checked);
+    if (!out.budget_exhausted) {
+      out.failure_reason = planner_name + " failed: " + status.asString();
+    } else if (out.out_of_time) {
+      out.failure_reason = "no collision-free path found within the time budget of " +
+                           seconds_text(options.time_budget) + " (" + planner_name + ")";
+    } else {
+      out.failure_reason = "no collision-free path found within " +
+                           std::to_string(options.search_checks) + " checked states (" +
+                           planner_name + ")";
+    }
     return out;
   }
   out.solved = true;

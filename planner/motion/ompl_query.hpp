@@ -67,6 +67,7 @@ struct SolveOutcome {
   bool solved = false;
   bool simplified = false;
   bool budget_exhausted = false;
+  bool out_of_time = false;      ///< the clock ended the search, not `search_checks`
   bool invalid_request = false;  ///< OMPL refused the problem (an exception)
   std::string failure_reason;
 };
@@ -98,6 +99,7 @@ MotionPlan<Waypoint> finish(MotionPlan<Waypoint> plan, const SolveOutcome& outco
                             Clock::time_point started, CopyPath copy_path) {
   plan.simplified = outcome.simplified;
   plan.budget_exhausted = outcome.budget_exhausted;
+  plan.out_of_time = outcome.out_of_time;
   if (!outcome.solved) {
     return failed(std::move(plan),
                   outcome.invalid_request ? PlanFailure::InvalidRequest : PlanFailure::NoPath,

@@ -1,7 +1,8 @@
 // Arm motion planning in joint space: a path around a joint-space obstacle whose every
-// interpolated configuration is free; same seed, same path; an enclosed goal fails within the
-// budget; simplification is bounded by the states it checks, not by the clock; requests that
-// cannot be planned fail at once with the right reason.
+// interpolated configuration is free; same seed, same path; an enclosed goal fails within its
+// budget of time, or of checked states (then the same way on every run); simplification is
+// bounded by the states it checks, not by the clock; requests that cannot be planned fail at
+// once with the right reason.
 
 #include <gtest/gtest.h>
 
@@ -131,7 +132,30 @@ TEST_F(JointObstacle, EnclosedGoalFailsWithinTheBudget) {
   EXPECT_FALSE(plan.success);
   EXPECT_EQ(plan.failure, PlanFailure::NoPath);
   EXPECT_TRUE(plan.budget_exhausted);
+  EXPECT_TRUE(plan.out_of_time);
   EXPECT_LT(plan.planning_time, options.time_budget + 0.1);
+}
+
+TEST_F(JointObstacle, AnEnclosedGoalFailsAfterItsSearchChecksTheSameWayOnEveryRun) {
+  const double t = 0.1, w = 0.3;
+  const double g0 = goal[0], g1 = goal[1];
+  boxes = {{{g0 - w - t, g1 - w - t, -2.5, -2.0}, {g0 + w + t, g1 - w, 2.5, 2.0}},
+           {{g0 - w - t, g1 + w, -2.5, -2.0}, {g0 + w + t, g1 + w + t, 2.5, 2.0}},
+           {{g0 - w - t, g1 - w - t, -2.5, -2.0}, {g0 - w, g1 + w + t, 2.5, 2.0}},
+           {{g0 + w, g1 - w - t, -2.5, -2.0}, {g0 + w + t, g1 + w + t, 2.5, 2.0}}};
+  options.time_budget = 60.0;  // the bound of work ends the search, long before this
+  options.search_checks = 2000;
+  const ArmPlan first = plan_arm_path(start, goal, limits, validity(), options);
+  EXPECT_FALSE(first.success);
+  EXPECT_EQ(first.failure, PlanFailure::NoPath);
+  EXPECT_TRUE(first.budget_exhausted);
+  EXPECT_FALSE(first.out_of_time);
+  EXPECT_NE(first.failure_reason.find("within 2000 checked states"), std::string::npos)
+      << first.failure_reason;
+  EXPECT_GE(first.states_checked, options.search_checks);
+  EXPECT_LT(first.states_checked, 2 * options.search_checks);
+  const ArmPlan again = plan_arm_path(start, goal, limits, validity(), options);
+  EXPECT_EQ(again.states_checked, first.states_checked);
 }
 
 TEST_F(JointObstacle, BadRequestsFailAtOnceWithTheirReason) {

@@ -1,5 +1,6 @@
 // Base motion planning in SE(2): a path around a wall whose every interpolated pose is free; a
-// start boxed in by four walls fails within its budget; the same seed gives the same path;
+// start boxed in by four walls fails within its budget of time or of checked states (the
+// latter the same way on every run); the same seed gives the same path;
 // requests that cannot be planned fail at once with the right reason; "move near X".
 
 #include <gtest/gtest.h>
@@ -136,9 +137,46 @@ TEST_F(WallScene, StartEnclosedByFourWallsFailsCleanlyWithinTheBudget) {
   EXPECT_EQ(plan.failure, PlanFailure::NoPath);
   EXPECT_TRUE(plan.path.empty());
   EXPECT_TRUE(plan.budget_exhausted);
+  EXPECT_TRUE(plan.out_of_time);
   EXPECT_NE(plan.failure_reason.find("time budget"), std::string::npos) << plan.failure_reason;
   EXPECT_GE(plan.planning_time, 0.9 * o.time_budget);
   EXPECT_LT(plan.planning_time, o.time_budget + 0.1) << "it must stop at its budget";
+}
+
+TEST_F(WallScene, AStartBoxedInFailsAfterItsSearchChecksTheSameWayOnEveryRun) {
+  PlanarObstacles boxed = obstacles;
+  boxed.add_ring({-2.0, -1.0}, 0.5, 0.1);
+  const BaseValidity valid = [&](const Pose2& p) {
+    return boxed.disc_free(p, kRadius + kResolution / 2);
+  };
+  PlanOptions o = options;
+  o.time_budget = 60.0;  // far beyond what the checks take: the bound of work ends the search
+  o.search_checks = 3000;
+  const BasePlan first = plan_base_path(start, goal, bounds, valid, o);
+  EXPECT_FALSE(first.success);
+  EXPECT_EQ(first.failure, PlanFailure::NoPath);
+  EXPECT_TRUE(first.budget_exhausted);
+  EXPECT_FALSE(first.out_of_time);
+  EXPECT_NE(first.failure_reason.find("within 3000 checked states"), std::string::npos)
+      << first.failure_reason;
+  // At least the bound, and at most one planner iteration's states past it.
+  EXPECT_GE(first.states_checked, o.search_checks);
+  EXPECT_LT(first.states_checked, 2 * o.search_checks);
+  EXPECT_LT(first.planning_time, 10.0);
+  // A budget of work, so the failed query checks exactly as many states again.
+  const BasePlan again = plan_base_path(start, goal, bounds, valid, o);
+  EXPECT_EQ(again.states_checked, first.states_checked);
+}
+
+TEST_F(WallScene, ASearchChecksBoundLeavesAQueryThatNeedsFewerChecksAsItWas) {
+  PlanOptions bounded = options;
+  bounded.search_checks = 1'000'000;
+  const BasePlan plain = plan_base_path(start, goal, bounds, validity(), options);
+  const BasePlan with_bound = plan_base_path(start, goal, bounds, validity(), bounded);
+  ASSERT_TRUE(plain.success) << plain.failure_reason;
+  ASSERT_TRUE(with_bound.success) << with_bound.failure_reason;
+  EXPECT_EQ(with_bound.path, plain.path);
+  EXPECT_EQ(with_bound.states_checked, plain.states_checked);
 }
 
 TEST_F(WallScene, HeadingsOfExactlyPiAreAcceptedAtBothEnds) {
