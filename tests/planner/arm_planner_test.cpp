@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "failed_on_search_checks.hpp"
 #include "four_dof_arm.hpp"
 #include "planner/motion/arm_planner.hpp"
 
@@ -73,6 +74,16 @@ struct JointObstacle : ::testing::Test {
   Q goal{1.0, 0.0, 0.5, -0.5};
   PlanOptions options{.time_budget = 1.0, .seed = 3, .resolution = kResolution};
 
+  // A shell round the goal in (q0, q1): every way in is blocked.
+  void enclose_goal() {
+    const double t = 0.1, w = 0.3;
+    const double g0 = goal[0], g1 = goal[1];
+    boxes = {{{g0 - w - t, g1 - w - t, -2.5, -2.0}, {g0 + w + t, g1 - w, 2.5, 2.0}},
+             {{g0 - w - t, g1 + w, -2.5, -2.0}, {g0 + w + t, g1 + w + t, 2.5, 2.0}},
+             {{g0 - w - t, g1 - w - t, -2.5, -2.0}, {g0 - w, g1 + w + t, 2.5, 2.0}},
+             {{g0 + w, g1 - w - t, -2.5, -2.0}, {g0 + w + t, g1 + w + t, 2.5, 2.0}}};
+  }
+
   double clearance(std::span<const double> q) const {
     double c = 1e9;
     for (const JointBox& b : boxes)
@@ -120,13 +131,7 @@ TEST_F(JointObstacle, SameSeedGivesTheSamePath) {
 }
 
 TEST_F(JointObstacle, EnclosedGoalFailsWithinTheBudget) {
-  // A shell round the goal in (q0, q1): every way in is blocked.
-  const double t = 0.1, w = 0.3;
-  const double g0 = goal[0], g1 = goal[1];
-  boxes = {{{g0 - w - t, g1 - w - t, -2.5, -2.0}, {g0 + w + t, g1 - w, 2.5, 2.0}},
-           {{g0 - w - t, g1 + w, -2.5, -2.0}, {g0 + w + t, g1 + w + t, 2.5, 2.0}},
-           {{g0 - w - t, g1 - w - t, -2.5, -2.0}, {g0 - w, g1 + w + t, 2.5, 2.0}},
-           {{g0 + w, g1 - w - t, -2.5, -2.0}, {g0 + w + t, g1 + w + t, 2.5, 2.0}}};
+  enclose_goal();
   options.time_budget = 0.2;
   const ArmPlan plan = plan_arm_path(start, goal, limits, validity(), options);
   EXPECT_FALSE(plan.success);
@@ -137,23 +142,11 @@ TEST_F(JointObstacle, EnclosedGoalFailsWithinTheBudget) {
 }
 
 TEST_F(JointObstacle, AnEnclosedGoalFailsAfterItsSearchChecksTheSameWayOnEveryRun) {
-  const double t = 0.1, w = 0.3;
-  const double g0 = goal[0], g1 = goal[1];
-  boxes = {{{g0 - w - t, g1 - w - t, -2.5, -2.0}, {g0 + w + t, g1 - w, 2.5, 2.0}},
-           {{g0 - w - t, g1 + w, -2.5, -2.0}, {g0 + w + t, g1 + w + t, 2.5, 2.0}},
-           {{g0 - w - t, g1 - w - t, -2.5, -2.0}, {g0 - w, g1 + w + t, 2.5, 2.0}},
-           {{g0 + w, g1 - w - t, -2.5, -2.0}, {g0 + w + t, g1 + w + t, 2.5, 2.0}}};
+  enclose_goal();
   options.time_budget = 60.0;  // the bound of work ends the search, long before this
   options.search_checks = 2000;
   const ArmPlan first = plan_arm_path(start, goal, limits, validity(), options);
-  EXPECT_FALSE(first.success);
-  EXPECT_EQ(first.failure, PlanFailure::NoPath);
-  EXPECT_TRUE(first.budget_exhausted);
-  EXPECT_FALSE(first.out_of_time);
-  EXPECT_NE(first.failure_reason.find("within 2000 checked states"), std::string::npos)
-      << first.failure_reason;
-  EXPECT_GE(first.states_checked, options.search_checks);
-  EXPECT_LT(first.states_checked, 2 * options.search_checks);
+  testing::expect_failed_on_search_checks(first, options.search_checks);
   const ArmPlan again = plan_arm_path(start, goal, limits, validity(), options);
   EXPECT_EQ(again.states_checked, first.states_checked);
 }

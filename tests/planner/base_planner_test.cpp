@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "failed_on_search_checks.hpp"
 #include "planar_obstacles.hpp"
 #include "planner/motion/base_planner.hpp"
 
@@ -153,15 +154,7 @@ TEST_F(WallScene, AStartBoxedInFailsAfterItsSearchChecksTheSameWayOnEveryRun) {
   o.time_budget = 60.0;  // far beyond what the checks take: the bound of work ends the search
   o.search_checks = 3000;
   const BasePlan first = plan_base_path(start, goal, bounds, valid, o);
-  EXPECT_FALSE(first.success);
-  EXPECT_EQ(first.failure, PlanFailure::NoPath);
-  EXPECT_TRUE(first.budget_exhausted);
-  EXPECT_FALSE(first.out_of_time);
-  EXPECT_NE(first.failure_reason.find("within 3000 checked states"), std::string::npos)
-      << first.failure_reason;
-  // At least the bound, and at most one planner iteration's states past it.
-  EXPECT_GE(first.states_checked, o.search_checks);
-  EXPECT_LT(first.states_checked, 2 * o.search_checks);
+  testing::expect_failed_on_search_checks(first, o.search_checks);
   EXPECT_LT(first.planning_time, 10.0);
   // A budget of work, so the failed query checks exactly as many states again.
   const BasePlan again = plan_base_path(start, goal, bounds, valid, o);
