@@ -58,6 +58,24 @@ if(ha STREQUAL hc)
   message(FATAL_ERROR "a different seed gave the same trace")
 endif()
 
+# A run whose motion queries find no path repeats its counted planning work too: such a query
+# fails on its bound of checked states, not on the clock (blocking_cube has about two a run).
+foreach(i 1 2)
+  expect_run(0 ARGS run scenarios/blocking_cube.yaml --quiet --report ${WORK}/blocking_${i}.json)
+  file(READ "${WORK}/blocking_${i}.json" blocking_report)
+  string(JSON failed_${i} GET "${blocking_report}" motion failed_plans)
+  string(JSON timed_out_${i} GET "${blocking_report}" motion timed_out_plans)
+  string(JSON checks_${i} GET "${blocking_report}" motion planning_collision_checks)
+endforeach()
+if(failed_1 EQUAL 0 OR NOT timed_out_1 EQUAL 0)
+  message(FATAL_ERROR "blocking_cube: ${failed_1} failed motion queries (expected some), "
+                      "${timed_out_1} ended by the clock (expected none)")
+endif()
+if(NOT checks_1 EQUAL checks_2 OR NOT failed_1 EQUAL failed_2)
+  message(FATAL_ERROR "two blocking_cube runs with the same seed checked ${checks_1} and "
+                      "${checks_2} states in planning (${failed_1} and ${failed_2} failed queries)")
+endif()
+
 # The replanning baseline: the same exit codes, the number of full plans in the summary, and a
 # byte-identical trace for the same seed.
 expect_run(0 ARGS run scenarios/slip.yaml --executive replan --quiet --trace ${WORK}/r1.jsonl
