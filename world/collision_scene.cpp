@@ -236,15 +236,18 @@ struct CollisionScene::Impl {
     return q.hit;
   }
 
+  // Whether `link` takes part in a query narrowed to arm `only_arm` (-1: the whole robot).
+  bool link_in_query(int link, int only_arm) const {
+    return only_arm < 0 || robot.link(static_cast<std::size_t>(link)).arm == only_arm;
+  }
+
   // `only_arm` >= 0 narrows the query to what that arm brings: its links and the object it
   // holds, against the world and against the rest of the robot. What the other links touch is
   // then left out: those links do not move in an arm's motion, so their contacts are not its
   // business (an arm halted on the floor must not keep the other arm from tucking).
   std::optional<std::string> robot_hit(const Pose2& b, const ArmJoints& q, const IgnoreSet& ignore,
                                        int only_arm = -1) const {
-    const auto in_query = [&](int link) {
-      return only_arm < 0 || robot.link(static_cast<std::size_t>(link)).arm == only_arm;
-    };
+    const auto in_query = [&](int link) { return link_in_query(link, only_arm); };
     place_robot(b, q);
     for (const RobotPart& p : robot_parts) {
       if (!in_query(p.link) || ignore.ignores_name(p.name)) continue;
@@ -258,6 +261,14 @@ struct CollisionScene::Impl {
         if (const Body* hit = world_hit(*part.object, ignore, body, true)) return hit->name;
     }
     if (ignore.ignores(BodyCategory::Robot)) return std::nullopt;
+    return self_hit(ignore, only_arm);
+  }
+
+  // The robot as last placed against itself: link pairs that the model does not allow to
+  // touch, and held objects against the links of the other arms and the body. With
+  // `only_arm` >= 0, only the pairs in which that arm's links or its held object take part.
+  std::optional<std::string> self_hit(const IgnoreSet& ignore, int only_arm = -1) const {
+    const auto in_query = [&](int link) { return link_in_query(link, only_arm); };
     for (std::size_t i = 0; i < robot_parts.size(); ++i)
       for (std::size_t j = i + 1; j < robot_parts.size(); ++j) {
         const RobotPart& a = robot_parts[i];
@@ -455,6 +466,11 @@ std::optional<std::string> CollisionScene::robot_config_collision(const Pose2& b
                                                                   const ArmJoints& q,
                                                                   const IgnoreSet& ignore) const {
   return impl_->robot_hit(base, q, ignore);
+}
+
+std::optional<std::string> CollisionScene::self_collision(const ArmJoints& q) const {
+  impl_->place_robot(Pose2{}, q);
+  return impl_->self_hit(IgnoreSet{});
 }
 
 std::optional<std::string> CollisionScene::arm_config_collision(std::size_t arm, const Pose2& base,

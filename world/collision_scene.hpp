@@ -126,6 +126,10 @@ class CollisionScene {
   /// self-collision; nullopt when free.
   std::optional<std::string> robot_config_collision(const Pose2& base, const ArmJoints& q,
                                                     const IgnoreSet& ignore = {}) const;
+  /// What the robot with joints `q` (and the objects it holds) hits of itself, wherever it
+  /// stands: `robot/<link>` of the first link touched; nullopt when free. No world body takes
+  /// part, so the answer holds for every base pose.
+  std::optional<std::string> self_collision(const ArmJoints& q) const;
   /// What arm `arm` hits at (`base`, `q`): the first body (or `robot/<link>`) that one of its
   /// links or the object it holds touches. Contacts among the rest of the robot and the world
   /// are left out, so this is the check for a motion of that arm alone, whatever the other

@@ -94,10 +94,44 @@ ManipulationContext::ManipulationContext(world::Simulation& sim, DomainParams pa
 
 world::ArmJoints ManipulationContext::travel_configuration() const {
   world::ArmJoints q = travel_joints_;
+  bool any_broken = false;
   for (std::size_t a = 0; a < q.size(); ++a) {
-    if (sim_.arm_broken(sim_.robot().arm(a).name)) q[a] = sim_.joints()[a];
+    if (!sim_.arm_broken(sim_.robot().arm(a).name)) continue;
+    q[a] = sim_.joints()[a];
+    any_broken = true;
+  }
+  // A broken arm stopped wherever it was, perhaps across the space where another arm tucks,
+  // or where the object that arm holds sits when it tucks: that arm could then never tuck for
+  // a drive, and no route would be free for a robot that touches itself. It turns away on its
+  // first joint instead, by as little as clears the broken arm.
+  if (!any_broken || !sim_.collision_scene().self_collision(q)) return q;
+  for (std::size_t a = 0; a < q.size(); ++a) {
+    if (sim_.arm_broken(sim_.robot().arm(a).name)) continue;
+    if (auto turned = turned_clear_of_the_robot(a, q)) return *std::move(turned);
   }
   return q;
+}
+
+std::optional<world::ArmJoints> ManipulationContext::turned_clear_of_the_robot(
+    std::size_t arm, const world::ArmJoints& q) const {
+  // 0.1 rad steps: the smallest turn that clears keeps the robot as narrow as it can be for
+  // its routes. Away from the robot's centre line first (for a first joint about the
+  // vertical, as on pabt's robots: the side the shoulder sits on), then towards it.
+  constexpr double step = 0.1;
+  const world::ArmModel& model = sim_.robot().arm(arm);
+  const world::JointModel& first = model.joints.front();
+  const double outward = model.workspace_centre.y() >= 0.0 ? 1.0 : -1.0;
+  const double start = q[arm].front();
+  world::ArmJoints candidate = q;
+  for (int k = 1; k * step <= first.upper - first.lower; ++k) {
+    for (const double sign : {outward, -outward}) {
+      const double turn = start + sign * k * step;
+      if (turn < first.lower || turn > first.upper) continue;
+      candidate[arm].front() = turn;
+      if (!sim_.collision_scene().self_collision(candidate)) return candidate;
+    }
+  }
+  return std::nullopt;
 }
 
 std::optional<std::size_t> ManipulationContext::arm_index(std::string_view arm) const {

@@ -139,11 +139,11 @@ class ManipulationContext {
   };
 
   std::optional<std::size_t> arm_index(std::string_view arm) const;
-  /// The arm configuration the robot travels in (its start configuration).
-  const world::ArmJoints& travel_joints() const { return travel_joints_; }
   /// What the robot looks like while it drives: every working arm in its travel
-  /// configuration (the base actions tuck the arms first), a broken arm where it stopped.
-  /// Base poses and routes are checked with it.
+  /// configuration (its start configuration: the base actions tuck the arms first), a broken
+  /// arm where it stopped. When the broken arm is in the way of another arm's travel
+  /// configuration (or of what that arm holds), that arm travels turned away from it on its
+  /// first joint. Base poses and routes are checked with it, and arms tuck to it.
   world::ArmJoints travel_configuration() const;
 
   /// The world point a place stands for now (an object's centre, a region's centre at its
@@ -261,6 +261,10 @@ class ManipulationContext {
   std::uint32_t next_query_seed();
 
  private:
+  /// `q` with arm `arm` turned on its first joint, by the smallest multiple of 0.1 rad within
+  /// its limits, until the robot no longer touches itself; nullopt when no turn clears it.
+  std::optional<world::ArmJoints> turned_clear_of_the_robot(std::size_t arm,
+                                                            const world::ArmJoints& q) const;
   /// A route bound to `place` for every grasp family of `arm`, to an object that has not moved
   /// since.
   bool bound_for_every_grasp_family(std::size_t arm, std::string_view place,

@@ -138,7 +138,9 @@ TEST_F(JointObstacle, EnclosedGoalFailsWithinTheBudget) {
   EXPECT_EQ(plan.failure, PlanFailure::NoPath);
   EXPECT_TRUE(plan.budget_exhausted);
   EXPECT_TRUE(plan.out_of_time);
-  EXPECT_LT(plan.planning_time, options.time_budget + 0.1);
+  // Loose on purpose, as for the base (base_planner_test.cpp): a search that ignores its
+  // clock, not a loaded machine.
+  EXPECT_LT(plan.planning_time, 5 * options.time_budget) << "it must stop at its budget";
 }
 
 TEST_F(JointObstacle, AnEnclosedGoalFailsAfterItsSearchChecksTheSameWayOnEveryRun) {

@@ -620,7 +620,72 @@ TEST(PutDown, TucksEveryArmBeforeItsShortDrive) {
   EXPECT_GE(world::planar_distance(sim.base_pose(), {0.0, 0.0, 0.0}), 0.5) << "it drove first";
   ASSERT_TRUE(left_when_driving.has_value());
   for (std::size_t i = 0; i < travel.size(); ++i)
-    EXPECT_NEAR((*left_when_driving)[i], ctx.travel_joints()[0][i], 1e-3) << "left joint " << i;
+    EXPECT_NEAR((*left_when_driving)[i], ctx.travel_configuration()[0][i], 1e-3)
+        << "left joint " << i;
+}
+
+// A broken arm stops wherever it is, and may stop across the space where the other arm tucks
+// for a drive: in arm_failure seed 17 (the baseline) the left arm broke reaching across the
+// robot's front, and the right arm, holding the cube, could never tuck again ("the arm's goal
+// configuration touches 'robot/left_upper_arm'"), nor could any route be planned for a robot
+// that touched itself. The right arm now travels turned away from the broken arm on its
+// shoulder, by as little as clears it, and the drive goes ahead.
+TEST(BrokenArm, TheOtherArmTravelsTurnedAwayFromItWhenItStoppedWhereThatArmTucks) {
+  world::SceneSpec spec = scene();
+  spec.robot.urdf = "robots/dual_arm.urdf";
+  const std::vector<double> travel{0.0, -1.2, 2.4, 0.3};
+  spec.robot.arm_start = {{"left", travel}, {"right", travel}};
+  spec.objects.erase(spec.objects.begin() + 1, spec.objects.end());  // the cube alone
+  spec.objects[0].position = {-2.0, -2.0, 0.025};
+  spec.robot.initially_held = std::make_pair(std::string("right"), std::string("cube"));
+  spec.events.clear();
+  world::FaultSpec breaks;
+  breaks.name = "left_breaks";
+  breaks.kind = world::FaultSpec::Kind::ArmBreaks;
+  breaks.arm = "left";
+  breaks.at_time = 4.0;
+  spec.faults = {breaks};
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  const auto move_arm = [&sim](const char* arm, std::vector<double> to) {
+    const world::CommandId id = sim.follow_arm_path(arm, {std::move(to)}, 1.0);
+    while (sim.command_status(id).running())
+      sim.step();
+    return sim.command_status(id).succeeded();
+  };
+  // The right arm, with the cube, out to the side; the left arm reaching across the front, to
+  // where it broke in seed 17; then it breaks.
+  ASSERT_TRUE(move_arm("right", {-1.2, -1.2, 2.4, 0.3}));
+  const std::vector<double> across{-0.815, 0.136, 0.171, 0.615};
+  ASSERT_TRUE(move_arm("left", across));
+  sim.advance(4.1 - sim.time());
+  ASSERT_TRUE(sim.arm_broken("left"));
+  ASSERT_EQ(sim.held_object("right"), "cube");
+  world::ArmJoints tucked = sim.joints();
+  tucked[1] = travel;
+  ASSERT_TRUE(sim.collision_scene().self_collision(tucked).has_value())
+      << "the cube in the right hand, tucked, would touch the broken left arm";
+
+  const world::ArmJoints q = ctx.travel_configuration();
+  EXPECT_EQ(q[0], sim.joint_positions("left")) << "the broken arm where it stopped";
+  EXPECT_LT(q[1][0], travel[0]) << "the right arm turned outward, away from the left arm";
+  for (std::size_t j = 1; j < travel.size(); ++j)
+    EXPECT_EQ(q[1][j], travel[j]) << "only the shoulder turns: joint " << j;
+  EXPECT_FALSE(sim.collision_scene().self_collision(q).has_value());
+  world::ArmJoints less = q;
+  less[1][0] += 0.1;
+  EXPECT_TRUE(sim.collision_scene().self_collision(less).has_value()) << "by as little as clears";
+
+  std::string why;
+  ASSERT_TRUE(ctx.bind_route(1, "zone", &why)) << why;
+  bt::Tree tree{[&sim] { return sim.time(); }};
+  auto& move = tree.adopt(std::make_unique<MoveToAction>(ctx, 1, "zone"), "MoveTo(right, zone)");
+  tree.set_root(move);
+  const ActionRun run = tick_until_done(tree, sim, sim.time() + 60.0);
+  ASSERT_EQ(status_name(run.last), "SUCCESS") << move.failure_reason();
+  EXPECT_EQ(sim.held_object("right"), "cube");
+  for (std::size_t j = 0; j < travel.size(); ++j)
+    EXPECT_NEAR(sim.joint_positions("right")[j], q[1][j], 1e-3) << "tucked to it: joint " << j;
 }
 
 // A route is resumed from where the robot stands: the stretch that joins the base's pose to

@@ -180,6 +180,29 @@ TEST(CollisionScene, DualArm_ArmsCanCollideWithEachOther) {
   EXPECT_EQ(hit->rfind("robot/", 0), 0u);
 }
 
+TEST(CollisionScene, SelfCollision_SeesTheRobotAndWhatItHoldsAndNothingElse) {
+  SceneSpec s = robot_scene({}, "dual_arm.urdf");
+  s.objects = {cube("cube", {3.0, 3.0, 0.025})};
+  s.robot.initially_held = {{"right", "cube"}};
+  // A wall right through the robot: it is no part of the robot's own contacts.
+  s.furniture = {table("wall", 0.0, 0.0, 0.4, {0.1, 3.0})};
+  Simulation sim(s);
+  const CollisionScene& scene = sim.collision_scene();
+  ASSERT_TRUE(scene.robot_config_collision(sim.base_pose(), sim.joints()).has_value());
+  EXPECT_FALSE(scene.self_collision(sim.joints())) << "the wall is not the robot";
+  const auto crossed = scene.self_collision({{-pi / 2, 0, 0, 0}, {0, 0, 0, 0}});
+  ASSERT_TRUE(crossed);
+  EXPECT_EQ(crossed->rfind("robot/", 0), 0u) << *crossed;
+  // The held cube goes with the right hand: tucked, it touches a left arm reaching across the
+  // robot's front (where the left arm broke in arm_failure seed 17), which the right arm's own
+  // links clear.
+  const ArmJoints left_across_right_tucked{{-0.815, 0.136, 0.171, 0.615}, {0.0, -1.2, 2.4, 0.3}};
+  EXPECT_TRUE(scene.self_collision(left_across_right_tucked).has_value());
+  s.robot.initially_held.reset();
+  Simulation empty_handed(s);
+  EXPECT_FALSE(empty_handed.collision_scene().self_collision(left_across_right_tucked));
+}
+
 TEST(CollisionScene, ArmConfigCollision_AsksOnlyWhatThatArmBrings) {
   Simulation sim(robot_scene({}, "dual_arm.urdf"));
   const RobotModel& robot = sim.robot();
