@@ -181,13 +181,16 @@ std::optional<Route> PutDownAction::detour_to_a_free_spot() {
   const world::Pose2 here = ctx_.sim().base_pose();
   world::IgnoreSet movers;
   movers.add(world::BodyCategory::Mover);
+  // Once, not per try: the robot does not move while it looks, and with a broken arm the
+  // travel configuration costs self-collision tests to find.
+  const world::ArmJoints tucked = ctx_.travel_configuration();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int i = 0; i < kTries; ++i) {
     const double step = kMinStep + (kMaxStep - kMinStep) * i / (kTries - 1);
     const double bearing = 2.0 * M_PI * unit(ctx_.rng());
     const world::Pose2 pose{here.x + step * std::cos(bearing), here.y + step * std::sin(bearing),
                             here.theta};
-    if (!ctx_.robot_free(pose, ctx_.travel_configuration(), movers)) continue;
+    if (!ctx_.robot_free(pose, tucked, movers)) continue;
     if (!free_spot(pose)) continue;
     if (auto route = ctx_.plan_route(pose, {})) return route;
   }
