@@ -7,7 +7,7 @@ namespace pabt::bt {
 /// The fallback that PA-BT grows: `(condition, alternative_1, …, alternative_k)`, where each
 /// alternative is a `Sequence(pre_1 … pre_n, action)` that achieves the condition.
 ///
-/// Semantics (ARCHITECTURE.md, step 3):
+/// Semantics (docs/architecture.md, step 3):
 /// - The condition, child 0, is ticked on *every* tick. When it holds, the node returns
 ///   SUCCESS at once and halts the alternative that was running: the goal of the subplan came
 ///   true by itself (the sphere left the path), so the subplan is dropped.

@@ -51,7 +51,7 @@ struct RunOptions {
   std::function<void(const Progress&)> on_progress;
 };
 
-/// Runs one scenario headless (ARCHITECTURE.md, "the data flow"): builds the simulation and
+/// Runs one scenario headless (docs/architecture.md, "the data flow"): builds the simulation and
 /// the manipulation domain, and then, at the control rate, ticks the tree against the
 /// simulation and steps the world to the next tick. The executive decides how the tree comes
 /// about:

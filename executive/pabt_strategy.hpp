@@ -7,7 +7,7 @@
 
 namespace pabt::executive {
 
-/// PA-BT (ARCHITECTURE.md): the tree starts as `Sequence(safety…, goals…)`; when a tick's root
+/// PA-BT (docs/architecture.md): the tree starts as `Sequence(safety…, goals…)`; when a tick's root
 /// returns FAILURE the planner makes one refinement (an expansion with its conflict
 /// resolution, or a re-sample) and the tree is ticked again at the same simulated time, up to
 /// a few times per control step; while the root returns RUNNING or SUCCESS nothing is

@@ -10,7 +10,7 @@
 
 namespace pabt::planner {
 
-/// Bounds on the tree's growth (ARCHITECTURE.md step 7). When one is hit, the run ends
+/// Bounds on the tree's growth (docs/architecture.md step 7). When one is hit, the run ends
 /// "unachievable" with the condition and the bound named — never a loop or a hang.
 struct PlannerLimits {
   std::size_t max_expansions = 200;    ///< expansions in one run

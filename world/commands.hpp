@@ -4,7 +4,7 @@
 // issuing a command and gets a `CommandId`; the command belongs to whoever holds that id. A
 // new command on an actuator supersedes the old one (which fails with `Preempted`), and
 // cancelling an old id never touches a newer command on the same actuator — the world half of
-// "halts before starts" (ARCHITECTURE.md).
+// "halts before starts" (docs/architecture.md).
 
 #include <cstddef>
 #include <cstdint>

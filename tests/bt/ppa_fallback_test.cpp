@@ -1,4 +1,4 @@
-// The PPA fallback PA-BT grows (ARCHITECTURE.md step 3): the condition is re-ticked every tick
+// The PPA fallback PA-BT grows (docs/architecture.md step 3): the condition is re-ticked every tick
 // and halts the running alternative when it holds; alternatives have memory (the running one
 // is resumed, failed ones are skipped until the node returns SUCCESS or FAILURE or is halted).
 
