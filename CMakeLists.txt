@@ -9,24 +9,30 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(PABT_BUILD_TESTS "Build the test suite" ON)
-option(PABT_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
+# A project that adds pabt with add_subdirectory() or FetchContent gets neither by default.
+option(PABT_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(PABT_BUILD_BENCHMARKS "Build the benchmarks in bench/" ${PROJECT_IS_TOP_LEVEL})
 option(PABT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PABT_WERROR "Treat warnings as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(PabtCompileOptions)
-include(PabtDependencies)
-
 # Every layer includes headers by their path from the project root: "bt/tree.hpp".
 set(PABT_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# Layers, lowest first (ARCHITECTURE.md: arrows only point down).
+include(PabtDependencies)
+include(PabtInstall)
+
+# Layers, lowest first (docs/architecture.md: arrows only point down).
 add_subdirectory(bt)
 add_subdirectory(world)
 add_subdirectory(planner)
 add_subdirectory(executive)
 
+# Test-only worlds and scenes the tests and the benchmarks share.
+if(PABT_BUILD_TESTS OR PABT_BUILD_BENCHMARKS)
+  add_subdirectory(tests/support)
+endif()
 if(PABT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -34,3 +40,5 @@ endif()
 if(PABT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+pabt_install_package()

@@ -3,7 +3,8 @@ add_executable(pabt_bt_bench bt_bench.cpp)
 target_link_libraries(pabt_bt_bench PRIVATE pabt_bt benchmark::benchmark pabt_options)
 
 add_executable(pabt_planner_expansion_bench planner_expansion_bench.cpp)
-target_link_libraries(pabt_planner_expansion_bench PRIVATE pabt_planner benchmark::benchmark pabt_options)
+# The PA-BT core on the test STRIPS world: pabt::core only.
+target_link_libraries(pabt_planner_expansion_bench PRIVATE pabt_strips_world benchmark::benchmark pabt_options)
 
 # planner/ geometry: OMPL queries, samplers, IK against an FCL scene (the tests' stand-in for
 # the world's, compiled in from tests/planner/).

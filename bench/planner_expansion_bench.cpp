@@ -12,7 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include "planner/pabt_planner.hpp"
-#include "tests/planner/strips_world.hpp"
+#include "strips_world.hpp"
 
 namespace {
 

@@ -1,6 +1,7 @@
 # Finds every core dependency of pabt at configure time, so that a missing package fails here,
 # with the name of the Debian package to install, instead of deep inside the build.
-# Package names and pitfalls: ../../shared/BUILD_NOTES.md (mirrored in docs/building.md).
+# Package names and pitfalls: docs/building.md. Which of these an installed pabt needs, per
+# component: cmake/pabtConfig.cmake.in.
 
 function(pabt_require found_var what debian_package)
   if(NOT ${found_var})
@@ -10,15 +11,12 @@ function(pabt_require found_var what debian_package)
   endif()
 endfunction()
 
-# OMPL: the config is spelled in lower case and has no imported target. Debian's
-# OMPL_LIBRARIES also names three Boost libraries that only the libboost-*-dev packages ship;
-# libompl.so already links them, so keep only libompl.
+include(pabtWrappedDependencies)
+
+# OMPL: the config is spelled in lower case and has no imported target (pabt::wrapped_ompl).
 find_package(ompl QUIET)
 pabt_require(OMPL_FOUND "OMPL (motion planning)" libompl-dev)
-list(FILTER OMPL_LIBRARIES INCLUDE REGEX "libompl")
-add_library(pabt_ompl INTERFACE)
-target_include_directories(pabt_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(pabt_ompl INTERFACE ${OMPL_LIBRARIES})
+pabt_wrap_ompl(GLOBAL)
 
 find_package(fcl QUIET)
 pabt_require(fcl_FOUND "FCL (collision checking)" libfcl-dev)
@@ -29,9 +27,7 @@ pabt_require(Eigen3_FOUND "Eigen 3 (linear algebra)" libeigen3-dev)
 # Bullet: module mode gives absolute paths (CONFIG mode gives relative ones). Single precision.
 find_package(Bullet QUIET MODULE)
 pabt_require(BULLET_FOUND "Bullet (physics simulation)" libbullet-dev)
-add_library(pabt_bullet INTERFACE)
-target_include_directories(pabt_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
-target_link_libraries(pabt_bullet INTERFACE ${BULLET_LIBRARIES})
+pabt_wrap_bullet(GLOBAL)
 
 # urdfdom ships no version file: do not ask for a version.
 find_package(urdfdom QUIET)

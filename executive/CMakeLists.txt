@@ -1,5 +1,5 @@
 # executive/: the tick/refine loop, scenario loading, run reports, traces, the pabt command
-# line. May include every layer below (ARCHITECTURE.md).
+# line. May include every layer below (docs/architecture.md).
 
 # The scenario loader: YAML file -> executive::Scenario, with FILE:LINE:COLUMN errors.
 add_library(pabt_scenario
@@ -22,11 +22,13 @@ add_library(pabt_scenario
   yaml_reader.cpp
   yaml_scalars.cpp
 )
-target_include_directories(pabt_scenario PUBLIC ${PABT_SOURCE_ROOT})
+target_include_directories(pabt_scenario PUBLIC $<BUILD_INTERFACE:${PABT_SOURCE_ROOT}>)
 # scenario.hpp holds world::SceneSpec, which holds Eigen vectors; yaml-cpp stays inside.
 # scenario.hpp exposes planner::Literal, hence pabt_planner PUBLIC.
-target_link_libraries(pabt_scenario PUBLIC pabt_planner Eigen3::Eigen PRIVATE yaml-cpp pabt_options)
+target_link_libraries(pabt_scenario PUBLIC pabt_planner Eigen3::Eigen
+                      PRIVATE yaml-cpp $<BUILD_INTERFACE:pabt_options>)
 target_compile_features(pabt_scenario PUBLIC cxx_std_20)
+pabt_export_library(pabt_scenario NAME scenario COMPONENT executive)
 
 # The run loop: ticks and refines against the simulation; traces, reports, DOT snapshots,
 # expectations.
@@ -41,10 +43,12 @@ add_library(pabt_executive
   run_session.cpp
   trace_writer.cpp
 )
-target_include_directories(pabt_executive PUBLIC ${PABT_SOURCE_ROOT})
+target_include_directories(pabt_executive PUBLIC $<BUILD_INTERFACE:${PABT_SOURCE_ROOT}>)
 target_link_libraries(pabt_executive
   PUBLIC pabt_scenario pabt_planner
-  PRIVATE nlohmann_json::nlohmann_json pabt_options)
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:pabt_options>)
+# nlohmann_json is header-only: an installed pabt::executive does not need it.
+pabt_export_library(pabt_executive NAME executive COMPONENT executive)
 
 # Batch runs over seeds and their summaries: job lists and shards, child processes, result
 # lines, statistics, tables and SVG plots. POSIX and the standard library (+ JSON) only, so that
@@ -87,3 +91,8 @@ add_executable(pabt
 target_link_libraries(pabt PRIVATE pabt_executive pabt_batch pabt_generate CLI11::CLI11 pabt_options)
 # `pabt generate` names this tree's robot URDF by default.
 target_compile_definitions(pabt PRIVATE PABT_SOURCE_DIR="${PABT_SOURCE_ROOT}")
+
+# Installed: the program, and the headers of pabt::scenario and pabt::executive (the batch
+# tools, the generator and the command line are the program's own).
+install(TARGETS pabt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+pabt_install_headers(executive EXCLUDE batch cli generate)

@@ -1,6 +1,7 @@
-# world/: the simulated world the executive acts in. Bullet, FCL, urdfdom, Eigen and the
-# standard library only (ARCHITECTURE.md); the heavy headers stay inside the .cpp files that
-# need them (Bullet: physics_world.cpp, FCL: collision_scene.cpp, urdfdom: robot_model.cpp).
+# world/: the simulated world the executive acts in, pabt::world. Bullet, FCL, urdfdom, Eigen
+# and the standard library only (docs/architecture.md); the heavy headers stay inside the .cpp
+# files that need them (Bullet: physics_world.cpp, FCL: collision_scene.cpp, urdfdom:
+# robot_model.cpp).
 add_library(pabt_world
   base_path_follower.cpp
   collision_scene.cpp
@@ -18,8 +19,10 @@ add_library(pabt_world
   simulation_control.cpp
   simulation_events.cpp
 )
-target_include_directories(pabt_world PUBLIC ${PABT_SOURCE_ROOT})
+target_include_directories(pabt_world PUBLIC $<BUILD_INTERFACE:${PABT_SOURCE_ROOT}>)
 target_link_libraries(pabt_world
   PUBLIC Eigen3::Eigen
-  PRIVATE pabt_bullet fcl urdfdom::urdfdom_model pabt_options)
+  PRIVATE pabt::wrapped_bullet fcl urdfdom::urdfdom_model $<BUILD_INTERFACE:pabt_options>)
 target_compile_features(pabt_world PUBLIC cxx_std_20)
+pabt_export_library(pabt_world NAME world COMPONENT world)
+pabt_install_headers(world)

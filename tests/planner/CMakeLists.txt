@@ -1,4 +1,6 @@
-pabt_add_unit_tests(pabt_planner_tests LAYER planner
+# The PA-BT core on symbolic domains (the STRIPS world of tests/support): linked against
+# pabt::core alone, so a core that reaches for the world or the geometry fails to link here.
+pabt_add_unit_tests(pabt_core_tests LAYER core
   SOURCES
     conflict_test.cpp
     dead_precondition_resample_test.cpp
@@ -6,11 +8,16 @@ pabt_add_unit_tests(pabt_planner_tests LAYER planner
     example_7_3_test.cpp
     fault_tolerance_test.cpp
     literal_test.cpp
-    manipulation_domain_test.cpp
     safety_test.cpp
     sequence_planner_test.cpp
     unachievable_test.cpp
-  LIBS pabt_planner)
+  LIBS pabt::core pabt_strips_world)
+
+# The built-in manipulation domain, bound to the world.
+pabt_add_unit_tests(pabt_planner_tests LAYER planner
+  SOURCES
+    manipulation_domain_test.cpp
+  LIBS pabt::manipulation)
 
 # planner/ geometry: motion planning, IK and samplers (pabt_motion). The FCL scene here stands
 # in for the world's; bench/motion_bench.cpp uses it and the test arm too.
