@@ -7,9 +7,9 @@ add_executable(pabt_planner_expansion_bench planner_expansion_bench.cpp)
 target_link_libraries(pabt_planner_expansion_bench PRIVATE pabt_strips_world benchmark::benchmark pabt_options)
 
 # planner/ geometry: OMPL queries, samplers, IK against an FCL scene (the tests' stand-in for
-# the world's, compiled in from tests/planner/).
-add_executable(pabt_motion_bench motion_bench.cpp ${PABT_SOURCE_ROOT}/tests/planner/fcl_scene.cpp)
-target_link_libraries(pabt_motion_bench PRIVATE pabt_motion fcl benchmark::benchmark pabt_options)
+# the world's, tests/support).
+add_executable(pabt_motion_bench motion_bench.cpp)
+target_link_libraries(pabt_motion_bench PRIVATE pabt_motion_scene benchmark::benchmark pabt_options)
 
 add_executable(pabt_world_bench world_bench.cpp)
 target_link_libraries(pabt_world_bench PRIVATE pabt_world benchmark::benchmark pabt_options)

@@ -16,13 +16,13 @@
 #include <random>
 #include <vector>
 
+#include "fcl_scene.hpp"
+#include "four_dof_arm.hpp"
 #include "planner/motion/arm_planner.hpp"
 #include "planner/motion/base_planner.hpp"
 #include "planner/motion/ik_solver.hpp"
 #include "planner/sampling/base_pose_sampler.hpp"
 #include "planner/sampling/placement_sampler.hpp"
-#include "tests/planner/fcl_scene.hpp"
-#include "tests/planner/four_dof_arm.hpp"
 
 namespace {
 

@@ -19,16 +19,15 @@ pabt_add_unit_tests(pabt_planner_tests LAYER planner
     manipulation_domain_test.cpp
   LIBS pabt::manipulation)
 
-# planner/ geometry: motion planning, IK and samplers (pabt_motion). The FCL scene here stands
-# in for the world's; bench/motion_bench.cpp uses it and the test arm too.
+# planner/ geometry: motion planning, IK and samplers (pabt_motion). The FCL scene of
+# tests/support stands in for the world's; bench/motion_bench.cpp uses it and the test arm too.
 pabt_add_unit_tests(pabt_motion_tests LAYER planner
   SOURCES
     arm_planner_test.cpp
     base_planner_test.cpp
     base_pose_sampler_test.cpp
-    fcl_scene.cpp
     grasp_sampler_test.cpp
     ik_solver_test.cpp
     ompl_messages_test.cpp
     placement_sampler_test.cpp
-  LIBS pabt_motion fcl)
+  LIBS pabt_motion_scene)
