@@ -1,14 +1,13 @@
 #include "executive/batch/batch_runner.hpp"
 
 #include <signal.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
-#include <fstream>
 #include <list>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -47,53 +46,27 @@ class InterruptGuard {
   struct sigaction old_term_ {};
 };
 
-// A private folder for the children's reports and error output, removed at the end.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "pabt-batch-XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) {
-      throw std::runtime_error("cannot create a scratch folder under " +
-                               std::filesystem::temp_directory_path().string());
-    }
-    path_ = pattern;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
+// The descriptor a child writes its report to, as `--report /dev/fd/3`.
+constexpr int kReportFd = 3;
 
- private:
-  std::filesystem::path path_;
-};
-
-std::optional<std::string> read_file(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+// A child's report and error output are in-memory files (MemoryFile), not files in a scratch
+// folder: a batch killed with SIGKILL can clean nothing up, so it leaves nothing to clean.
 struct Running {
   std::size_t position = 0;  // in the job list given to run_batch
   JobInfo info;
+  MemoryFile report, errors;
   ChildProcess child;
-  std::filesystem::path report, errors;
 };
 
 // The line a finished child leaves: its report when it wrote one, else why not.
 ResultLine finish(const Job& job, const Running& r, const ChildExit& exit,
                   const BatchOptions& options) {
-  const std::string err_text = read_file(r.errors).value_or("");
+  const std::string err_text = r.errors.contents();
   const bool exited_normally = !exit.timed_out && exit.signal == 0;
   if (exited_normally && (exit.exit_code == 0 || exit.exit_code == 1)) {
-    if (const auto report = read_file(r.report)) {
+    if (const std::string report = r.report.contents(); !report.empty()) {
       try {
-        return result_from_report(job, *report, r.info.expected_outcome);
+        return result_from_report(job, report, r.info.expected_outcome);
       } catch (const std::exception& e) {
         return result_from_error(job, r.info.scenario, r.info.expected_outcome,
                                  std::string("unreadable run report: ") + e.what(),
@@ -124,7 +97,6 @@ BatchSummary run_batch(const std::vector<Job>& jobs, const BatchOptions& options
                        const BatchCallbacks& cb) {
   const auto started = std::chrono::steady_clock::now();
   const InterruptGuard interrupts;
-  const ScratchDir scratch;
   const std::size_t parallel = std::max<std::size_t>(1, options.parallel);
 
   BatchSummary summary;
@@ -173,9 +145,7 @@ BatchSummary run_batch(const std::vector<Job>& jobs, const BatchOptions& options
         changed = true;
         continue;
       }
-      const std::string stem = "job-" + std::to_string(job.index);
-      const auto report = scratch.path() / (stem + ".json");
-      const auto errors = scratch.path() / (stem + ".err");
+      MemoryFile report("pabt-batch-report"), errors("pabt-batch-stderr");
       std::vector<std::string> argv = {options.program.string(),
                                        "run",
                                        job.file.string(),
@@ -185,19 +155,17 @@ BatchSummary run_batch(const std::vector<Job>& jobs, const BatchOptions& options
                                        job.executive,
                                        "--quiet",
                                        "--report",
-                                       report.string()};
+                                       "/dev/fd/" + std::to_string(kReportFd)};
       if (job.undisturbed) argv.push_back("--without-disturbances");
       argv.insert(argv.end(), options.extra_run_args.begin(), options.extra_run_args.end());
+      ChildProcess child(argv, {{STDERR_FILENO, errors.fd()}, {kReportFd, report.fd()}});
       running.push_back(
-          {position, std::move(info), ChildProcess(argv, "/dev/null", errors), report, errors});
+          {position, std::move(info), std::move(report), std::move(errors), std::move(child)});
       changed = true;
     }
     for (auto it = running.begin(); it != running.end();) {
       if (const auto exit = it->child.poll()) {
         deliver(it->position, finish(jobs[it->position], *it, *exit, options));
-        std::error_code ec;
-        std::filesystem::remove(it->report, ec);
-        std::filesystem::remove(it->errors, ec);
         it = running.erase(it);
         changed = true;
         continue;

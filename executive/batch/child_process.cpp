@@ -2,6 +2,8 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,8 +15,14 @@ namespace pabt::batch {
 
 namespace {
 
-// In the child, between fork and exec: only async-signal-safe calls.
-[[noreturn]] void exec_child(char* const* argv, const char* out_path, const char* err_path) {
+// In the child, between fork and exec: only async-signal-safe calls. `spare` has room for
+// one descriptor per entry of `fds`.
+[[noreturn]] void exec_child(char* const* argv, const InheritedFd* fds, std::size_t nfds,
+                             int* spare, pid_t parent) {
+  // Killed with the parent: set first, then checked against a parent that died before it was
+  // set (the child was then already handed to another process).
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(125);
   setpgid(0, 0);
   // Batch workers must not inherit the parent's handlers or blocked signals.
   sigset_t none;
@@ -22,13 +30,19 @@ namespace {
   sigprocmask(SIG_SETMASK, &none, nullptr);
   signal(SIGINT, SIG_DFL);
   signal(SIGTERM, SIG_DFL);
-  const int in = open("/dev/null", O_RDONLY);
-  const int out = open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const int err = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (in < 0 || out < 0 || err < 0) _exit(126);
-  dup2(in, STDIN_FILENO);
-  dup2(out, STDOUT_FILENO);
-  dup2(err, STDERR_FILENO);
+  // Every given descriptor is first moved out of the way, so that placing one cannot
+  // overwrite another that is still to be placed.
+  for (std::size_t i = 0; i < nfds; ++i) {
+    spare[i] = fcntl(fds[i].parent_fd, F_DUPFD_CLOEXEC, 10);
+    if (spare[i] < 0) _exit(126);
+  }
+  const int null_fd = open("/dev/null", O_RDWR);
+  if (null_fd < 0) _exit(126);
+  dup2(null_fd, STDIN_FILENO);
+  dup2(null_fd, STDOUT_FILENO);
+  for (std::size_t i = 0; i < nfds; ++i) {
+    if (dup2(spare[i], fds[i].child_fd) < 0) _exit(126);  // dup2 clears close-on-exec
+  }
   execv(argv[0], argv);
   const char* what = "cannot execute the batch worker program: ";
   const char* why = strerror(errno);
@@ -52,21 +66,47 @@ std::string ChildExit::describe(double timeout_seconds) const {
   return "exit code " + std::to_string(exit_code);
 }
 
+MemoryFile::MemoryFile(const char* name) : fd_(memfd_create(name, MFD_CLOEXEC)) {
+  if (fd_ < 0) {
+    throw std::runtime_error(std::string("cannot create an in-memory file: ") + strerror(errno));
+  }
+}
+
+MemoryFile::MemoryFile(MemoryFile&& other) noexcept : fd_(other.fd_) {
+  other.fd_ = -1;
+}
+
+MemoryFile::~MemoryFile() {
+  if (fd_ >= 0) close(fd_);
+}
+
+std::string MemoryFile::contents() const {
+  std::string text;
+  char buf[65536];
+  for (off_t at = 0;;) {
+    const ssize_t n = pread(fd_, buf, sizeof buf, at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    at += n;
+  }
+  return text;
+}
+
 ChildProcess::ChildProcess(const std::vector<std::string>& argv,
-                           const std::filesystem::path& stdout_file,
-                           const std::filesystem::path& stderr_file)
+                           const std::vector<InheritedFd>& fds)
     : started_(std::chrono::steady_clock::now()) {
   if (argv.empty()) throw std::invalid_argument("ChildProcess: no program");
   // Everything the child needs is prepared before fork: after it, no allocation.
-  const std::string out = stdout_file.string();
-  const std::string err = stderr_file.string();
   std::vector<char*> args;
   for (const std::string& a : argv)
     args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  std::vector<int> spare(fds.size() + 1);
+  const pid_t parent = getpid();
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error(std::string("fork failed: ") + strerror(errno));
-  if (pid_ == 0) exec_child(args.data(), out.c_str(), err.c_str());
+  if (pid_ == 0) exec_child(args.data(), fds.data(), fds.size(), spare.data(), parent);
   // Also set here: the parent may signal the group before the child got to run.
   setpgid(pid_, pid_);
 }

@@ -22,15 +22,47 @@ struct ChildExit {
   std::string describe(double timeout_seconds) const;
 };
 
-/// One running child: `argv[0]` executed with `argv`, standard input from /dev/null,
-/// standard output and error to the given files. It leads its own process group, so that
-/// killing it also kills whatever it started.
+/// An anonymous file in memory (Linux memfd_create): it has no name in any folder, so nothing
+/// is left behind whatever ends the batch, SIGKILL included; it is gone when the last
+/// descriptor on it closes. The batch's children write their reports and error output to
+/// these (given as descriptors, see `InheritedFd`) instead of to files in a scratch folder.
+class MemoryFile {
+ public:
+  /// Throws std::runtime_error when the kernel refuses one. `name` only shows in /proc.
+  explicit MemoryFile(const char* name);
+  MemoryFile(MemoryFile&& other) noexcept;
+  MemoryFile& operator=(MemoryFile&&) = delete;
+  MemoryFile(const MemoryFile&) = delete;
+  MemoryFile& operator=(const MemoryFile&) = delete;
+  ~MemoryFile();
+
+  /// The parent's descriptor (close-on-exec: a child gets it only through `InheritedFd`).
+  int fd() const { return fd_; }
+  /// Everything written to it so far, from the start.
+  std::string contents() const;
+
+ private:
+  int fd_ = -1;
+};
+
+/// A descriptor of the parent's that the child gets as descriptor `child_fd`: 1 and 2 for its
+/// standard output and error, 3, 4, ... for files it opens as `/dev/fd/N` (`--report
+/// /dev/fd/3`).
+struct InheritedFd {
+  int child_fd = -1;
+  int parent_fd = -1;
+};
+
+/// One running child: `argv[0]` executed with `argv`, standard input and output from and to
+/// /dev/null unless `fds` gives them, and the descriptors `fds`. It leads its own process
+/// group, so that killing it also kills whatever it started, and it is killed (SIGKILL) when
+/// the parent dies, however the parent dies (Linux PR_SET_PDEATHSIG): no run outlives its
+/// batch.
 class ChildProcess {
  public:
   /// Starts the child. Throws std::runtime_error when fork fails; a program that cannot be
-  /// executed makes the child exit with code 127 and a message in `stderr_file`.
-  ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& stdout_file,
-               const std::filesystem::path& stderr_file);
+  /// executed makes the child exit with code 127 and a message on its standard error.
+  ChildProcess(const std::vector<std::string>& argv, const std::vector<InheritedFd>& fds);
   ChildProcess(ChildProcess&& other) noexcept;
   ChildProcess& operator=(ChildProcess&&) = delete;
   ChildProcess(const ChildProcess&) = delete;
@@ -46,6 +78,7 @@ class ChildProcess {
   void kill();
   double elapsed_seconds() const;
   bool timed_out() const { return timed_out_; }
+  pid_t pid() const { return pid_; }
 
  private:
   pid_t pid_ = -1;

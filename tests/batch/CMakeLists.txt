@@ -2,6 +2,7 @@
 # child-process runner (against a stand-in program), and the generated scaling scenarios.
 pabt_add_unit_tests(pabt_batch_tests LAYER batch
   SOURCES
+    batch_kill_test.cpp
     batch_runner_test.cpp
     job_list_test.cpp
     plot_axis_test.cpp
