@@ -56,6 +56,7 @@ add_library(pabt_batch
   batch/plot_axis.cpp
   batch/progress_display.cpp
   batch/result_line.cpp
+  batch/resume.cpp
   batch/statistics.cpp
   batch/summary.cpp
   batch/summary_plots.cpp

@@ -6,6 +6,7 @@
 #include "executive/batch/batch_runner.hpp"
 #include "executive/batch/child_process.hpp"
 #include "executive/batch/progress_display.hpp"
+#include "executive/batch/resume.hpp"
 #include "executive/cli/commands.hpp"
 
 namespace pabt::cli {
@@ -26,6 +27,7 @@ struct BatchArgs {
   std::string program;
   bool quiet = false;
   bool without_disturbances = false;
+  bool resume = false;
 };
 
 // What the batch reads from a scenario before running it: its name and expected outcome.
@@ -59,14 +61,27 @@ int run_batch_command(const BatchArgs& a) {
   }
   const auto seeds = batch::parse_seed_range(a.seeds);
   const auto shard = batch::parse_shard(a.shard);
-  const auto jobs = batch::shard_jobs(
+  auto jobs = batch::shard_jobs(
       batch::make_jobs(files, seeds, batch::executives_for(a.executive), a.without_disturbances),
       shard);
+  if (a.resume && a.out == "-") {
+    std::cerr << "pabt batch: --resume needs the results file: --out FILE\n";
+    return kExitBadInput;
+  }
+  if (a.resume) {
+    const std::size_t all = jobs.size();
+    jobs = batch::jobs_not_in(jobs, batch::runs_in_results(a.out),
+                              [](const batch::Job& job) { return describe(job).scenario; });
+    if (!a.quiet) {
+      std::cerr << "batch: resuming " << a.out << ": " << all - jobs.size() << " of " << all
+                << " runs already there\n";
+    }
+  }
 
   std::ofstream file;
   std::ostream* out = &std::cout;
   if (a.out != "-") {
-    file = open_output(a.out, "results");
+    file = a.resume ? batch::open_to_append(a.out) : open_output(a.out, "results");
     out = &file;
   }
 
@@ -133,6 +148,9 @@ void add_batch_command(CLI::App& app, int& exit_code) {
                 "Run every job as its undisturbed twin: events and faults left out, every draw "
                 "kept (lines marked \"undisturbed\"; summarize pairs them with the disturbed "
                 "runs)");
+  cmd->add_flag("--resume", a->resume,
+                "Skip the runs already in --out (same scenario, seed, executive and twin flag) "
+                "and append the others");
   cmd->add_flag("--quiet,-q", a->quiet, "No progress on standard error");
   cmd->footer(
       "Each job runs as `pabt run FILE --seed S --executive E --report ...` in its own "

@@ -7,6 +7,7 @@ pabt_add_unit_tests(pabt_batch_tests LAYER batch
     job_list_test.cpp
     plot_axis_test.cpp
     result_line_test.cpp
+    resume_test.cpp
     statistics_test.cpp
     summary_test.cpp
     xml_check.cpp
