@@ -39,6 +39,7 @@ add_library(pabt_executive
   run_recorder.cpp
   run_report.cpp
   run_session.cpp
+  run_watchdog.cpp
   trace_writer.cpp
 )
 target_include_directories(pabt_executive PUBLIC ${PABT_SOURCE_ROOT})

@@ -7,6 +7,7 @@
 
 #include "bt/tree.hpp"
 #include "executive/run_report.hpp"
+#include "executive/run_watchdog.hpp"
 #include "executive/scenario.hpp"
 #include "planner/relaxed_cost.hpp"
 
@@ -49,6 +50,8 @@ struct RunOptions {
   bool svg = false;
   std::filesystem::path trace_file;  ///< JSON Lines trace (nothing when empty)
   std::function<void(const Progress&)> on_progress;
+  /// The wall time a run may take (run_watchdog.hpp).
+  WatchdogBudget watchdog;
 };
 
 /// Runs one scenario headless (ARCHITECTURE.md, "the data flow"): builds the simulation and

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "executive/run_watchdog.hpp"
 #include "executive/strategy.hpp"
 #include "planner/manipulation/manipulation_domain.hpp"
 
@@ -134,6 +135,8 @@ RunReport RunSession::run() {
   const auto wall_start = std::chrono::steady_clock::now();
   const double max_time = options.max_sim_time.value_or(scenario.limits.max_sim_time);
   const double dt = 1.0 / scenario.limits.tick_hz;
+  check_run_is_bounded(scenario, max_time);
+  RunWatchdog watchdog(scenario, options.watchdog);
   trace.start(scenario.name, scenario.seed, scenario.limits.tick_hz);
   snapshot("initial", scenario.name + ": initial tree");
   std::optional<Outcome> outcome;
@@ -183,6 +186,7 @@ RunReport RunSession::run() {
       break;
     }
     sim.advance(dt);
+    watchdog.check(sim.time());
     if (options.on_progress) {
       options.on_progress({sim.time(), max_time, report.ticks, strategy.expansions(), tree.size()});
     }

@@ -15,6 +15,18 @@ pabt_add_unit_tests(pabt_scenario_tests LAYER executive
 pabt_add_unit_tests(pabt_executive_tests LAYER executive
   SOURCES
     executive_run_test.cpp
+    run_watchdog_test.cpp
     expectations_test.cpp
     replan_executive_test.cpp
   LIBS pabt_executive)
+
+# The run-time property over mutated library scenarios (run_property_test.cpp): labelled
+# `property`, not `unit`, since it runs 300 short scenarios (about a minute in all).
+add_executable(pabt_property_tests run_property_test.cpp
+                                   ${PABT_SOURCE_ROOT}/executive/cli/cli_support.cpp)
+target_link_libraries(pabt_property_tests PRIVATE pabt_executive yaml-cpp GTest::gtest_main
+                                                  pabt_options)
+target_include_directories(pabt_property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(pabt_property_tests PRIVATE PABT_SOURCE_DIR="${PABT_SOURCE_ROOT}")
+gtest_discover_tests(pabt_property_tests TEST_PREFIX "property." PROPERTIES LABELS property
+                     TIMEOUT 300 DISCOVERY_TIMEOUT 60)
