@@ -24,3 +24,13 @@ if(PABT_SANITIZE)
     target_compile_options(pabt_options INTERFACE -Wno-maybe-uninitialized)
   endif()
 endif()
+
+if(PABT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "pabt: PABT_FUZZ needs clang's libFuzzer: configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++ (Debian packages clang, libclang-rt-14-dev)")
+  endif()
+  # Coverage feedback from every pabt library; the fuzz targets themselves link the fuzzer's
+  # main (fuzz/CMakeLists.txt).
+  target_compile_options(pabt_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()

@@ -1,0 +1,10 @@
+# expect: 10:23: goals[0]: bad literal 'in_region(cube': expected ',' or ')' in the argument list (inside [...], quote a literal: the comma ends the list item)
+robot:
+  urdf: ../robots/tiny.urdf
+objects:
+  - name: cube
+regions:
+  - name: goal_zone
+    min: [0, 0, 0]
+    max: [1, 1, 1]
+goals: [in_region(cube, goal_zone)]

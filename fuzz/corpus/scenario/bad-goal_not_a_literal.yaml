@@ -1,0 +1,5 @@
+# expect: 5:5: goals[0]: expected a literal or {for_each: TAG, goal: LITERAL}, got a list
+robot:
+  urdf: ../robots/tiny.urdf
+goals:
+  - [in_region, cube, zone]

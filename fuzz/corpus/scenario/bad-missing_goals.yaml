@@ -1,0 +1,3 @@
+# expect: 2:1: missing required key 'goals' at the top level
+robot:
+  urdf: ../robots/tiny.urdf

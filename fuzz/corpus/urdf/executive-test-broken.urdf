@@ -1,0 +1,1 @@
+This is not a URDF: the tests' arm_names callback rejects it.
