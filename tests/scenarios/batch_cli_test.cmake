@@ -217,6 +217,49 @@ endforeach()
 pabt_expect(0 ARGS summarize ${WORK}/slip.jsonl ${WORK}/slip_twins.jsonl
             OUT_MATCH "extra planner checks med pabt[^\n]*\nslip +1 / 1 ")
 
+# --resume: the runs already in --out (same scenario, seed, executive, twin flag) are skipped,
+# the others appended; the lines there are kept byte for byte.
+pabt_expect(0 ARGS batch scenarios/unachievable.yaml --seeds 1..2 --jobs 1 --quiet
+            --out ${WORK}/resume.jsonl)
+file(READ ${WORK}/resume.jsonl first_two)
+pabt_expect(0 ARGS batch scenarios/unachievable.yaml --seeds 1..4 --jobs 2 --resume
+            --out ${WORK}/resume.jsonl ERR_MATCH "resuming .*resume.jsonl: 2 of 4 runs already there")
+file(STRINGS ${WORK}/resume.jsonl resumed)
+file(READ ${WORK}/resume.jsonl resumed_text)
+string(FIND "${resumed_text}" "${first_two}" kept_at)
+list(LENGTH resumed n)
+if(NOT n EQUAL 4 OR NOT kept_at EQUAL 0)
+  message(FATAL_ERROR "--resume did not keep 2 lines and append 2:\n${resumed_text}")
+endif()
+list(GET resumed 2 third)
+list(GET resumed 3 fourth)
+if(NOT third MATCHES "\"seed\":3," OR NOT fourth MATCHES "\"seed\":4,")
+  message(FATAL_ERROR "--resume appended the wrong runs:\n${resumed_text}")
+endif()
+pabt_expect(0 ARGS batch scenarios/unachievable.yaml --seeds 1..4 --resume --quiet
+            --out ${WORK}/resume.jsonl)
+file(STRINGS ${WORK}/resume.jsonl resumed)
+list(LENGTH resumed n)
+if(NOT n EQUAL 4)
+  message(FATAL_ERROR "a second --resume ran runs again: ${n} lines")
+endif()
+# A batch killed while writing a line leaves it torn: --resume cuts it off and runs it again.
+string(SUBSTRING "${third}" 0 30 torn)
+file(APPEND ${WORK}/resume.jsonl "${torn}")
+pabt_expect(0 ARGS batch scenarios/unachievable.yaml --seeds 1..5 --resume --quiet
+            --out ${WORK}/resume.jsonl)
+file(STRINGS ${WORK}/resume.jsonl resumed)
+list(LENGTH resumed n)
+list(GET resumed 4 fifth)
+if(NOT n EQUAL 5 OR NOT fifth MATCHES "^{\"job\":4,.*\"seed\":5,.*}$")
+  message(FATAL_ERROR "--resume after a torn line:\n${resumed}")
+endif()
+pabt_expect(2 ARGS batch scenarios/unachievable.yaml --seeds 1 --resume --out -
+            ERR_MATCH "--resume needs the results file")
+file(WRITE ${WORK}/not_results.jsonl "{\"job\": 0}\n")
+pabt_expect(2 ARGS batch scenarios/unachievable.yaml --seeds 1 --resume
+            --out ${WORK}/not_results.jsonl ERR_MATCH "not_results.jsonl:1: not a result line")
+
 # Bad command lines: exit code 2.
 pabt_expect(2 ARGS batch scenarios/moving_obstacle.yaml --seeds 5..1 --out ${WORK}/x.jsonl ERR_MATCH "first seed is above the last")
 pabt_expect(2 ARGS batch scenarios/moving_obstacle.yaml --seeds 1 --shard 3/3 --out ${WORK}/x.jsonl ERR_MATCH "0 <= I < N")
