@@ -41,6 +41,7 @@ add_library(pabt_executive
   run_recorder.cpp
   run_report.cpp
   run_session.cpp
+  run_watchdog.cpp
   trace_writer.cpp
 )
 target_include_directories(pabt_executive PUBLIC $<BUILD_INTERFACE:${PABT_SOURCE_ROOT}>)
@@ -60,6 +61,7 @@ add_library(pabt_batch
   batch/plot_axis.cpp
   batch/progress_display.cpp
   batch/result_line.cpp
+  batch/resume.cpp
   batch/statistics.cpp
   batch/summary.cpp
   batch/summary_plots.cpp
