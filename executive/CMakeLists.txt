@@ -66,10 +66,21 @@ target_include_directories(pabt_batch PUBLIC ${PABT_SOURCE_ROOT})
 target_link_libraries(pabt_batch PRIVATE nlohmann_json::nlohmann_json pabt_options)
 target_compile_features(pabt_batch PUBLIC cxx_std_20)
 
-# Generated scenario files (the scaling study's rearrangements). The standard library only.
-add_library(pabt_generate generate/rearrangement_scenario.cpp)
+# Generated scenario files: the scaling study's rearrangements, and the scene families of the
+# population benchmark, whose feasibility witness reads the robot's URDF (world/) and solves
+# its IK (planner/motion/).
+add_library(pabt_generate
+  generate/rearrangement_scenario.cpp
+  generate/scene.cpp
+  generate/scene_families.cpp
+  generate/scene_families_dynamic.cpp
+  generate/scene_families_layout.cpp
+  generate/scene_generator.cpp
+  generate/scene_parts.cpp
+  generate/scene_witness.cpp
+)
 target_include_directories(pabt_generate PUBLIC ${PABT_SOURCE_ROOT})
-target_link_libraries(pabt_generate PRIVATE pabt_options)
+target_link_libraries(pabt_generate PRIVATE pabt_world pabt_motion pabt_options)
 target_compile_features(pabt_generate PUBLIC cxx_std_20)
 
 # The command line: pabt run | validate | test | dot | export | batch | summarize | generate.

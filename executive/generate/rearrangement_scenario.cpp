@@ -1,5 +1,7 @@
 #include "executive/generate/rearrangement_scenario.hpp"
 
+#include "executive/generate/scene.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -82,7 +84,7 @@ std::string rearrangement_yaml(const RearrangementOptions& o) {
     << " are drawn from the seed.\n";
   y << "seed: " << o.seed << "\n\n";
 
-  y << "robot:\n  urdf: " << o.urdf << "\n  start: {x: 0, y: 0, theta: 0}\n"
+  y << "robot:\n  urdf: " << yaml_quoted(o.urdf) << "\n  start: {x: 0, y: 0, theta: 0}\n"
     << "  arm_start: {arm: [0.0, -1.2, 2.4, 0.3]}\n\n";
   y << "floor: {min: [" << fixed(floor_min_x) << ", " << fixed(-floor_half_y) << "], max: ["
     << fixed(floor_max_x) << ", " << fixed(floor_half_y) << "]}\n\n";

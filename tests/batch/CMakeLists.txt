@@ -13,5 +13,5 @@ pabt_add_unit_tests(pabt_batch_tests LAYER batch
   LIBS pabt_batch)
 
 pabt_add_unit_tests(pabt_generate_tests LAYER batch
-  SOURCES rearrangement_test.cpp
-  LIBS pabt_generate pabt_executive)
+  SOURCES rearrangement_test.cpp scene_generator_test.cpp
+  LIBS pabt_generate pabt_executive pabt_world)

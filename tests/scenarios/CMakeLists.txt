@@ -18,3 +18,9 @@ add_test(NAME cli.batch
   COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/batch -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_cli_test.cmake)
 set_tests_properties(cli.batch PROPERTIES LABELS scenario TIMEOUT 300)
+
+# pabt generate scene end to end: every family validates, determinism, quoting, a few runs.
+add_test(NAME cli.generated_scenes
+  COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generated -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_scenes_test.cmake)
+set_tests_properties(cli.generated_scenes PROPERTIES LABELS scenario TIMEOUT 300)
