@@ -5,7 +5,11 @@
 #
 #   bench/population/run.sh [SCENE_SEEDS [RUN_SEEDS [OUT]]]
 #   bench/population/run.sh 1..20 1..5 out/population     # 200 scenes x 5 seeds x 2 = 2000 runs
+#   bench/population/run.sh 1..20 1 out/population        # run seed 1 only; then 2..5 adds to it
 #
+# Results go to OUT/results_RUNSEEDS.jsonl, one file per call (the scenes are the same files
+# on every call: a scene is a function of its family and seed); the summaries cover every
+# results file in OUT.
 # Environment: PABT (default build/executive/pabt), JOBS (default 2).
 set -eu
 PABT=${PABT:-build/executive/pabt}
@@ -29,10 +33,11 @@ done
 echo "$(ls "$OUT"/scenes/*.yaml | wc -l) scenes in $OUT/scenes" >&2
 
 start=$(date +%s)
-"$PABT" batch "$OUT/scenes" --seeds "$RUNS" --executive both -j "$JOBS" -o "$OUT/results.jsonl"
+results="$OUT/results_$RUNS.jsonl"
+"$PABT" batch "$OUT/scenes" --seeds "$RUNS" --executive both -j "$JOBS" -q -o "$results"
 end=$(date +%s)
-echo "$(wc -l < "$OUT/results.jsonl") runs, $((end - start)) s wall, -j $JOBS" | tee "$OUT/wall.txt"
+echo "seeds $RUNS: $(wc -l < "$results") runs, $((end - start)) s wall, -j $JOBS" | tee -a "$OUT/wall.txt"
 
-"$PABT" summarize "$OUT/results.jsonl" --markdown > "$OUT/summary.md"
-"$here/family_table.sh" "$OUT/results.jsonl" > "$OUT/families.md"
+"$PABT" summarize "$OUT"/results_*.jsonl --markdown > "$OUT/summary.md"
+"$here/family_table.sh" "$OUT"/results_*.jsonl > "$OUT/families.md"
 cat "$OUT/families.md"

@@ -211,7 +211,7 @@ TEST(GeneratedFiles, QuoteTheRobotPath) {
   r.urdf = (odd / "single_arm.urdf").string();
   const fs::path rearrangement = scratch("rearrangement_odd_path.yaml");
   std::ofstream(rearrangement) << rearrangement_yaml(r);
-  EXPECT_EQ(load_as_validate(rearrangement).world.urdf, odd / "single_arm.urdf");
+  EXPECT_EQ(load_as_validate(rearrangement).world.robot.urdf, odd / "single_arm.urdf");
 
   SceneOptions o;
   o.family = "faults";
@@ -220,7 +220,7 @@ TEST(GeneratedFiles, QuoteTheRobotPath) {
   o.robot_dir_on_disk = odd;
   const fs::path scene = scratch("scene_odd_path.yaml");
   std::ofstream(scene) << scene_yaml_for(o);
-  EXPECT_EQ(load_as_validate(scene).world.urdf.parent_path(), odd);
+  EXPECT_EQ(load_as_validate(scene).world.robot.urdf.parent_path(), odd);
 
   EXPECT_EQ(yaml_quoted("a: b #c \"d\" \\e"), "\"a: b #c \\\"d\\\" \\\\e\"");
 }
