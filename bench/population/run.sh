@@ -34,7 +34,10 @@ echo "$(ls "$OUT"/scenes/*.yaml | wc -l) scenes in $OUT/scenes" >&2
 
 start=$(date +%s)
 results="$OUT/results_$RUNS.jsonl"
-"$PABT" batch "$OUT/scenes" --seeds "$RUNS" --executive both -j "$JOBS" -q -o "$results"
+# Exit 1 when some run missed its expected outcome: that is a result, not a failure here.
+rc=0
+"$PABT" batch "$OUT/scenes" --seeds "$RUNS" --executive both -j "$JOBS" -q -o "$results" || rc=$?
+[ "$rc" -le 1 ] || exit "$rc"
 end=$(date +%s)
 echo "seeds $RUNS: $(wc -l < "$results") runs, $((end - start)) s wall, -j $JOBS" | tee -a "$OUT/wall.txt"
 

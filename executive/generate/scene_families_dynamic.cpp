@@ -11,17 +11,6 @@ namespace pabt::generate {
 
 namespace {
 
-const std::vector<std::string> kColors{"green", "red", "blue", "yellow", "orange"};
-
-std::pair<double, double> spot_or_throw(const std::optional<std::pair<double, double>>& p) {
-  if (!p) throw std::runtime_error("no free spot");  // redrawn by scene_generator.cpp
-  return *p;
-}
-
-std::string in_region(const std::string& o, const std::string& r) {
-  return "in_region(" + o + ", " + r + ")";
-}
-
 // One object on the west half, one floor region at the east side: the common task of the
 // dynamic families. The object is at least `min_x` east of the floor's west edge.
 void carry_task(Scene& s, SceneRandom& rng, const std::string& object, double min_x) {
@@ -31,7 +20,7 @@ void carry_task(Scene& s, SceneRandom& rng, const std::string& object, double mi
   floor_region(s, "goal_zone", rx, ry, 0.3, 0.3);
   const auto [x, y] = spot_or_throw(free_floor_spot(
       s, rng, s.floor_min_x + min_x, s.floor_min_y + 0.7, -0.3, s.floor_max_y - 0.7, 0.6));
-  place_on_floor(s, random_object(rng, object, rng.pick(kColors)), x, y);
+  place_on_floor(s, random_object(rng, object, rng.pick(kObjectColors)), x, y);
   s.goals.push_back(in_region(object, "goal_zone"));
 }
 
@@ -95,7 +84,7 @@ void build_parked_mover(Scene& s, SceneRandom& rng) {
   floor_region(s, "goal_zone", rx, ry, 0.3, 0.3);
   const auto [x, y] = spot_or_throw(free_floor_spot(s, rng, 1.0, s.floor_min_y + 0.7,
                                                     s.floor_max_x - 1.8, s.floor_max_y - 0.7, 0.6));
-  place_on_floor(s, random_object(rng, "cube", rng.pick(kColors)), x, y);
+  place_on_floor(s, random_object(rng, "cube", rng.pick(kObjectColors)), x, y);
   s.goals.push_back(in_region("cube", "goal_zone"));
   MoverBody cart;
   cart.name = "cart";

@@ -12,20 +12,8 @@ namespace pabt::generate {
 
 namespace {
 
-const std::vector<std::string> kColors{"green", "red", "blue", "yellow", "orange"};
-
 std::string nth(const std::string& stem, int i) {
   return stem + "_" + std::to_string(i);
-}
-
-std::pair<double, double> spot_or_throw(const std::optional<std::pair<double, double>>& p) {
-  // A layout with no room left: the generator draws the scene again (scene_generator.cpp).
-  if (!p) throw std::runtime_error("no free spot");
-  return *p;
-}
-
-std::string in_region(const std::string& o, const std::string& r) {
-  return "in_region(" + o + ", " + r + ")";
 }
 
 }  // namespace
@@ -44,7 +32,7 @@ void build_open_room(Scene& s, SceneRandom& rng) {
     const auto [x, y] =
         spot_or_throw(free_floor_spot(s, rng, s.floor_min_x + 1.6, s.floor_min_y + 0.7,
                                       s.floor_max_x - 1.9, s.floor_max_y - 0.7, 0.6));
-    place_on_floor(s, random_object(rng, nth("item", i), rng.pick(kColors)), x, y);
+    place_on_floor(s, random_object(rng, nth("item", i), rng.pick(kObjectColors)), x, y);
     const std::string zone = nth("zone", 1 + (i - 1) % regions);
     s.goals.push_back(in_region(nth("item", i), zone));
     claim_carry(s, nth("item", i), zone);
@@ -90,7 +78,7 @@ void build_doorways(Scene& s, SceneRandom& rng) {
                                                 s.floor_max_x - 0.8, s.floor_max_y - 0.7, 0.6))
                 : spot_or_throw(free_floor_spot(s, rng, s.floor_min_x + 1.5, s.floor_min_y + 0.7,
                                                 wx - 0.8, s.floor_max_y - 0.7, 0.6));
-    place_on_floor(s, random_object(rng, nth("item", i), rng.pick(kColors)), x, y);
+    place_on_floor(s, random_object(rng, nth("item", i), rng.pick(kObjectColors)), x, y);
     s.goals.push_back(in_region(nth("item", i), "goal_zone"));
     claim_carry(s, nth("item", i), "goal_zone");
   }
@@ -137,7 +125,7 @@ void build_furniture(Scene& s, SceneRandom& rng) {
     y -= table.size.y / 2 - inset;
     x += rng.uniform(-ax, ax);
   }
-  place_on(s, random_object(rng, "item_1", rng.pick(kColors)), table, x, y);
+  place_on(s, random_object(rng, "item_1", rng.pick(kObjectColors)), table, x, y);
   const double shelf_hx = shelf.size.x / 2 - 0.1, shelf_hy = shelf.size.y / 2 - 0.08;
   top_region(s, "shelf_top", shelf, shelf.centre.x, shelf.centre.y, shelf_hx, shelf_hy);
   s.goals.push_back(in_region("item_1", "shelf_top"));
@@ -150,7 +138,7 @@ void build_furniture(Scene& s, SceneRandom& rng) {
                            : shelf.centre.y - shelf.size.y / 2 + rng.uniform(0.05, 0.09);
     const double sx =
         shelf.centre.x + (rng.chance(0.5) ? 1 : -1) * rng.uniform(shelf_hx * 0.6, shelf_hx + 0.05);
-    place_on(s, random_object(rng, "item_2", rng.pick(kColors)), shelf, sx, sy);
+    place_on(s, random_object(rng, "item_2", rng.pick(kObjectColors)), shelf, sx, sy);
     if (second_table) {
       top_region(s, "side_top", side, side.centre.x, side.centre.y, side.size.x / 2 - 0.1,
                  side.size.y / 2 - 0.1);
@@ -208,7 +196,7 @@ void build_clutter(Scene& s, SceneRandom& rng) {
   for (int i = 1; i <= n; ++i) {
     const auto [x, y] = spot_or_throw(free_floor_spot(
         s, rng, s.floor_min_x + 1.5, s.floor_min_y + 0.7, wx - 1.0, s.floor_max_y - 0.7, 0.6));
-    place_on_floor(s, random_object(rng, nth("item", i), rng.pick(kColors)), x, y);
+    place_on_floor(s, random_object(rng, nth("item", i), rng.pick(kObjectColors)), x, y);
     s.goals.push_back(in_region(nth("item", i), "goal_zone"));
   }
   for (const auto& b : names) {
@@ -291,7 +279,7 @@ void alcove_order(Scene& s, SceneRandom& rng) {
         s, rng, s.floor_min_x + 1.5, s.floor_min_y + 0.7, xm - 1.0, s.floor_max_y - 0.7, 0.6));
     ObjectBody o;
     o.name = nth("item", i);
-    o.color = rng.pick(kColors);
+    o.color = rng.pick(kObjectColors);
     place_on_floor(s, o, x, y);
   }
   // Goals outer first: item_i into bay_(k+1-i)... written so that the listed order is wrong.
@@ -360,7 +348,7 @@ void build_occupied_goal(Scene& s, SceneRandom& rng) {
       s, rng, s.floor_min_x + 1.5, s.floor_min_y + 0.7, 0.0, s.floor_max_y - 0.7, 0.6));
   ObjectBody target;
   target.name = "item";
-  target.color = rng.pick(kColors);
+  target.color = rng.pick(kObjectColors);
   place_on_floor(s, target, x, y);
   s.goals.push_back(in_region("item", "spot"));
   const bool occupant_goal = rng.chance(0.5);

@@ -122,6 +122,15 @@ std::optional<std::pair<double, double>> free_floor_spot(const Scene& s, SceneRa
   return std::nullopt;
 }
 
+std::pair<double, double> spot_or_throw(const std::optional<std::pair<double, double>>& spot) {
+  if (!spot) throw std::runtime_error("no free spot");
+  return *spot;
+}
+
+std::string in_region(const std::string& object, const std::string& region) {
+  return "in_region(" + object + ", " + region + ")";
+}
+
 const RegionBox& region(const Scene& s, const std::string& name) {
   for (const auto& r : s.regions) {
     if (r.name == name) return r;

@@ -18,6 +18,16 @@ namespace pabt::generate {
 /// twice that for the base to pass, and the families draw widths just above it.
 inline constexpr double kDoorMin = 0.80;
 
+/// The colours objects are drawn in.
+inline const std::vector<std::string> kObjectColors{"green", "red", "blue", "yellow", "orange"};
+
+/// The spot a `free_floor_spot` found; throws std::runtime_error when it found none, and the
+/// generator draws the scene again (scene_generator.cpp).
+std::pair<double, double> spot_or_throw(const std::optional<std::pair<double, double>>& spot);
+
+/// "in_region(object, region)".
+std::string in_region(const std::string& object, const std::string& region);
+
 /// A room of `width` x `depth` centred on the origin, the robot at its west side facing east,
 /// dual-armed with probability `dual_arm_chance`.
 void room(Scene& s, SceneRandom& rng, double width, double depth, double dual_arm_chance);
