@@ -56,6 +56,6 @@ pabt_run(0 generate scene --family faults --seed 2 --robot-dir "robots: #1" -o $
 pabt_run(0 validate ${WORK}/odd_scene.yaml)
 
 # A few scenes end to end, to the outcome their expect: block names.
-foreach(scene open_room_1 doorways_2 parked_mover_1)
+foreach(scene open_room_1 faults_1 events_1)
   pabt_run(0 test ${WORK}/scenes/${scene}.yaml)
 endforeach()
