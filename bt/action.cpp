@@ -5,6 +5,7 @@ namespace pabt::bt {
 Status Action::on_tick(TickContext& ctx) {
   switch (phase_) {
     case Phase::Idle:
+      if (retired_) return Status::Failure;
       phase_ = Phase::StartPending;
       ctx.pending_starts.push_back(this);
       return Status::Running;

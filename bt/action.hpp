@@ -36,6 +36,13 @@ class Action : public Leaf {
   };
   Phase phase() const { return phase_; }
 
+  /// Retires the action: from now on a tick that reaches it while it is idle gets FAILURE at
+  /// once and the action is never started again (a planner retires an action whose attempts
+  /// are used up, so that its parent moves on to the next alternative instead of starting it
+  /// a fourth time). A running action finishes its attempt first.
+  void retire() { retired_ = true; }
+  bool retired() const { return retired_; }
+
  protected:
   Action() : Leaf(NodeKind::Action) {}
 
@@ -55,6 +62,7 @@ class Action : public Leaf {
   void start(TickContext& ctx);
 
   Phase phase_ = Phase::Idle;
+  bool retired_ = false;
   Status finished_with_ = Status::Idle;
 };
 

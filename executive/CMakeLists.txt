@@ -34,7 +34,9 @@ add_library(pabt_executive
   dot_snapshots.cpp
   executive.cpp
   expectations.cpp
+  failure_class.cpp
   pabt_strategy.cpp
+  progress_monitor.cpp
   replan_strategy.cpp
   run_recorder.cpp
   run_report.cpp
@@ -52,6 +54,7 @@ target_link_libraries(pabt_executive
 add_library(pabt_batch
   batch/batch_runner.cpp
   batch/child_process.cpp
+  batch/failure_table.cpp
   batch/job_list.cpp
   batch/plot_axis.cpp
   batch/progress_display.cpp

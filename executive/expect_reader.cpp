@@ -94,19 +94,36 @@ ExpectedFact read_fact(LoadContext& ctx, const Item& item) {
 }
 
 Outcome read_outcome(const YamlReader& yaml, const Item& item) {
-  const std::string outcome = yaml.keyword(item, {"goal_reached", "unachievable", "time_limit"});
+  const std::string outcome =
+      yaml.keyword(item, {"goal_reached", "unachievable", "time_limit", "livelock"});
   if (outcome == "goal_reached") return Outcome::GoalReached;
   if (outcome == "unachievable") return Outcome::Unachievable;
+  if (outcome == "livelock") return Outcome::Livelock;
   return Outcome::TimeLimit;
+}
+
+// `min_<what>` and `max_<what>`, integers ≥ 0, min not above max.
+void read_count_bounds(const YamlReader& yaml, const Mapping& m, const std::string& what,
+                       std::optional<std::size_t>& min, std::optional<std::size_t>& max) {
+  const auto lo = m.get("min_" + what);
+  const auto hi = m.get("max_" + what);
+  if (lo) min = static_cast<std::size_t>(yaml.integer(*lo, 0));
+  if (hi) max = static_cast<std::size_t>(yaml.integer(*hi, 0));
+  if (min && max && *min > *max) {
+    yaml.fail(*lo, "greater than max_" + what + " (" + std::to_string(*min) + " > " +
+                       std::to_string(*max) + "): no run can pass");
+  }
 }
 
 }  // namespace
 
 Expectations read_expect(LoadContext& ctx, const Item& item) {
   const YamlReader& yaml = ctx.yaml;
-  const Mapping m = yaml.mapping(item, "in expect",
-                                 {"outcome", "max_sim_time", "min_sim_time", "max_expansions",
-                                  "min_expansions", "unachievable_condition", "facts"});
+  const Mapping m = yaml.mapping(
+      item, "in expect",
+      {"outcome", "max_sim_time", "min_sim_time", "max_expansions", "min_expansions",
+       "unachievable_condition", "failure_class", "min_conflicts", "max_conflicts",
+       "min_priority_moves", "max_priority_moves", "first_action", "expansions_of", "facts"});
   Expectations e;
   e.mark = item.mark;
   if (const auto v = m.get("outcome")) e.outcome = read_outcome(yaml, *v);
@@ -132,6 +149,34 @@ Expectations read_expect(LoadContext& ctx, const Item& item) {
            "unachievable_condition needs 'outcome: unachievable'");
     }
     e.unachievable_condition = read_literal(ctx, *v, LiteralUse::Condition);
+  }
+  if (const auto v = m.get("failure_class")) {
+    if (e.outcome == Outcome::GoalReached) {
+      fail(m.key_mark("failure_class"),
+           "a run that reaches its goal has no failure class: leave out 'outcome: goal_reached'");
+    }
+    e.failure_class = yaml.text(*v);
+  }
+  read_count_bounds(yaml, m, "conflicts", e.min_conflicts, e.max_conflicts);
+  read_count_bounds(yaml, m, "priority_moves", e.min_priority_moves, e.max_priority_moves);
+  if (const auto v = m.get("first_action")) e.first_action = action_name(ctx, *v);
+  if (const auto v = m.get("expansions_of")) {
+    for (const Item& entry : yaml.sequence(*v)) {
+      const Mapping x = yaml.mapping(entry, "in expansions_of", {"condition", "min", "max"});
+      Expectations::ExpansionsOf bound;
+      bound.mark = entry.mark;
+      const auto condition = x.get("condition");
+      if (!condition) yaml.fail(entry, "an expansions_of entry needs 'condition'");
+      bound.condition = read_literal(ctx, *condition, LiteralUse::Condition).to_string();
+      if (const auto n = x.get("min")) bound.min = static_cast<std::size_t>(yaml.integer(*n, 0));
+      if (const auto n = x.get("max")) bound.max = static_cast<std::size_t>(yaml.integer(*n, 0));
+      if (!bound.min && !bound.max) yaml.fail(entry, "an expansions_of entry needs 'min' or 'max'");
+      if (bound.min && bound.max && *bound.min > *bound.max) {
+        yaml.fail(*x.get("min"), "greater than max (" + std::to_string(*bound.min) + " > " +
+                                     std::to_string(*bound.max) + "): no run can pass");
+      }
+      e.expansions_of.push_back(std::move(bound));
+    }
   }
   if (const auto v = m.get("facts")) {
     for (const Item& fact : yaml.sequence(*v))

@@ -189,12 +189,58 @@ std::vector<std::string> unmet_expectations(const Expectations& e, const RunRepo
     unmet.push_back(at + "expected at least " + std::to_string(*e.min_expansions) +
                     " expansions, made " + std::to_string(r.expansions()));
   }
+  // The expected condition may use `*` ("arm_ok(*)"): matched as a pattern over the names.
   if (e.unachievable_condition &&
-      (!r.unachievable_condition || *r.unachievable_condition != *e.unachievable_condition)) {
+      (!r.unachievable_condition ||
+       !glob_match(e.unachievable_condition->to_string(), r.unachievable_condition->to_string()))) {
     unmet.push_back(at + "expected the run to name '" + e.unachievable_condition->to_string() +
                     "' unachievable, but it named " +
                     (r.unachievable_condition ? "'" + r.unachievable_condition->to_string() + "'"
                                               : std::string("nothing")));
+  }
+  if (e.failure_class && !glob_match(*e.failure_class, r.failure_class)) {
+    unmet.push_back(at + "expected failure class '" + *e.failure_class + "', got " +
+                    (r.failure_class.empty() ? std::string("none (the goal was reached)")
+                                             : "'" + r.failure_class + "'"));
+  }
+  const auto bound = [&](const std::optional<std::size_t>& min,
+                         const std::optional<std::size_t>& max, std::size_t value,
+                         const std::string& what) {
+    if (min && value < *min) {
+      unmet.push_back(at + "expected at least " + std::to_string(*min) + " " + what + ", got " +
+                      std::to_string(value));
+    }
+    if (max && value > *max) {
+      unmet.push_back(at + "expected at most " + std::to_string(*max) + " " + what + ", got " +
+                      std::to_string(value));
+    }
+  };
+  bound(e.min_conflicts, e.max_conflicts, r.planner.conflicts, "conflicts");
+  bound(e.min_priority_moves, e.max_priority_moves, r.planner.priority_moves, "priority moves");
+  for (const Expectations::ExpansionsOf& x : e.expansions_of) {
+    std::size_t n = 0;
+    for (const auto& rec : r.refinements) {
+      if (rec.result.kind == planner::RefineResult::Kind::Expanded &&
+          glob_match(x.condition, rec.result.expansion->condition.to_string()))
+        ++n;
+    }
+    const std::size_t before = unmet.size();
+    bound(x.min, x.max, n, "expansions of '" + x.condition + "'");
+    for (std::size_t i = before; i < unmet.size(); ++i)
+      unmet[i] = x.mark.to_string() + unmet[i].substr(e.mark.to_string().size());
+  }
+  if (e.first_action) {
+    const ActionEvent* first = nullptr;
+    for (const auto& a : r.actions) {
+      if (a.kind == ActionEvent::Kind::Started) {
+        first = &a;
+        break;
+      }
+    }
+    if (first == nullptr || !glob_match(*e.first_action, first->action)) {
+      unmet.push_back(at + "expected the first action to be '" + *e.first_action + "', but " +
+                      (first ? "it was '" + first->action + "'" : std::string("none started")));
+    }
   }
   for (const ExpectedFact& f : e.facts) {
     if (auto problem = check(f, r, tree)) unmet.push_back(f.mark.to_string() + ": " + *problem);

@@ -1,5 +1,6 @@
 #include "executive/literal_reader.hpp"
 #include "executive/section_readers.hpp"
+#include "executive/yaml_scalars.hpp"
 
 namespace pabt::executive {
 
@@ -39,10 +40,19 @@ std::vector<SafetySpec> read_safety(LoadContext& ctx, const Item& item) {
 
 void read_limits(LoadContext& ctx, const Item& item, Limits& limits) {
   const YamlReader& yaml = ctx.yaml;
-  const Mapping m = yaml.mapping(item, "in limits",
-                                 {"max_sim_time", "tick_hz", "max_expansions", "max_depth",
-                                  "max_tree_nodes", "max_retries_per_action"});
+  const Mapping m =
+      yaml.mapping(item, "in limits",
+                   {"max_sim_time", "tick_hz", "max_expansions", "max_depth", "max_tree_nodes",
+                    "max_retries_per_action", "min_sim_time", "wait_timeout"});
   if (const auto v = m.get("max_sim_time")) limits.max_sim_time = yaml.number(*v, Bound::Positive);
+  if (const auto v = m.get("min_sim_time")) {
+    limits.min_sim_time = yaml.number(*v, Bound::NonNegative);
+    if (limits.min_sim_time > limits.max_sim_time) {
+      yaml.fail(*v, "greater than max_sim_time (" + format_number(limits.min_sim_time) + " > " +
+                        format_number(limits.max_sim_time) + "): the run could never end");
+    }
+  }
+  if (const auto v = m.get("wait_timeout")) limits.wait_timeout = yaml.number(*v, Bound::Positive);
   if (const auto v = m.get("tick_hz")) limits.tick_hz = yaml.number(*v, Bound::Positive);
   if (const auto v = m.get("max_expansions")) {
     limits.max_expansions = static_cast<std::size_t>(yaml.integer(*v, 0));

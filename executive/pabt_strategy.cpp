@@ -57,6 +57,7 @@ bt::Status PabtStrategy::after_tick(bt::Status s, std::optional<Outcome>& outcom
     run_.trace.refinement(now, r);
     const std::string what = describe(r);
     run_.report.refinements.push_back({now, r});
+    run_.progress.note_refinement();
     if (r.kind == planner::RefineResult::Kind::Unachievable) {
       run_.report.unachievable_condition = r.condition;
       run_.report.unachievable_reason = r.reason;
@@ -69,6 +70,14 @@ bt::Status PabtStrategy::after_tick(bt::Status s, std::optional<Outcome>& outcom
     s = run_.tick();
   }
   return s;
+}
+
+bool PabtStrategy::answer_cycle(const CycleReport& cycle) {
+  const std::size_t moves = planner_.resolve_cycle(cycle.actions);
+  if (moves == 0) return false;
+  run_.snapshot("cycle", run_.scenario.name + " at " + std::to_string(run_.sim.time()) +
+                             " s: " + std::to_string(moves) + " priority moves against a cycle");
+  return true;
 }
 
 }  // namespace pabt::executive

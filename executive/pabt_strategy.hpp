@@ -19,6 +19,9 @@ class PabtStrategy final : public Strategy {
 
   void goal_added(const planner::Literal& goal, const std::optional<std::string>& object) override;
   bt::Status after_tick(bt::Status status, std::optional<Outcome>& outcome) override;
+  /// Re-checks the conflicts of the cycle's actions' subtrees and moves what conflicts
+  /// (PabtPlanner::resolve_cycle); true when something moved.
+  bool answer_cycle(const CycleReport& cycle) override;
   std::size_t expansions() const override { return planner_.stats().expansions; }
   double planner_cpu_seconds() const override { return planner_.stats().cpu_seconds; }
   double motion_cpu_in_planning() const override { return refinements_.motion_cpu_seconds(); }

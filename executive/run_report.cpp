@@ -12,6 +12,8 @@ std::string_view to_string(Outcome o) {
       return "unachievable";
     case Outcome::TimeLimit:
       return "time_limit";
+    case Outcome::Livelock:
+      return "livelock";
   }
   return "?";
 }
@@ -41,6 +43,27 @@ std::string to_json(const RunReport& r) {
   if (r.unachievable_condition) {
     j["unachievable"] = {{"condition", r.unachievable_condition->to_string()},
                          {"reason", r.unachievable_reason}};
+  }
+  if (!r.failure_class.empty()) j["failure_class"] = r.failure_class;
+  if (!r.end_cause.empty()) j["end_cause"] = r.end_cause;
+  const auto cycle_json = [](const CycleReport& c) {
+    nlohmann::ordered_json undone = nlohmann::ordered_json::array();
+    for (const auto& u : c.undone)
+      undone.push_back({{"condition", u.condition},
+                        {"achieved_by", u.achieved_by},
+                        {"undone_by", u.undone_by},
+                        {"t", u.time}});
+    return nlohmann::ordered_json{{"actions", c.actions},
+                                  {"repeats", c.repeats},
+                                  {"since", c.since},
+                                  {"planner_calls", c.refinements},
+                                  {"undone", std::move(undone)}};
+  };
+  if (r.livelock) j["livelock"] = cycle_json(*r.livelock);
+  if (!r.cycles_resolved.empty()) {
+    auto& resolved = j["cycles_resolved"] = nlohmann::ordered_json::array();
+    for (const auto& c : r.cycles_resolved)
+      resolved.push_back(cycle_json(c));
   }
   j["sim_time"] = r.sim_time;
   j["wall_seconds"] = r.wall_seconds;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "executive/progress_monitor.hpp"
 #include "executive/scenario.hpp"
 #include "planner/manipulation/manipulation_context.hpp"
 #include "planner/planner_report.hpp"
@@ -73,6 +74,14 @@ struct RunReport {
   Outcome outcome = Outcome::TimeLimit;
   std::optional<planner::Literal> unachievable_condition;
   std::string unachievable_reason;
+  /// For a run that missed its goal: its failure class (failure_class.hpp) and one sentence
+  /// on why it ended (the condition, the cycle, or what went on at the time limit).
+  std::string failure_class;
+  std::string end_cause;
+  /// Outcome Livelock: the cycle that ended the run.
+  std::optional<CycleReport> livelock;
+  /// Cycles the planner answered by re-ordering the tree (the run went on).
+  std::vector<CycleReport> cycles_resolved;
 
   double sim_time = 0.0;
   double wall_seconds = 0.0;

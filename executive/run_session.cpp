@@ -3,6 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "executive/failure_class.hpp"
 #include "executive/strategy.hpp"
 #include "planner/manipulation/manipulation_domain.hpp"
 
@@ -14,6 +15,7 @@ planner::manipulation::DomainParams domain_params(const Scenario& s) {
   planner::manipulation::DomainParams p;
   p.seed = s.seed;
   p.battery_low = s.limits.battery_low;
+  p.wait_timeout = s.limits.wait_timeout;
   return p;
 }
 
@@ -37,7 +39,8 @@ RunSession::RunSession(const Scenario& s, RunOptions o)
       tree([this] { return sim.time(); }),
       trace(options.trace_file),
       snapshots(options.dot_dir, options.svg),
-      recorder(report, trace, [this] { return sim.time(); }) {
+      recorder(report, trace, [this] { return sim.time(); }),
+      progress([this] { return sim.time(); }) {
   report.scenario = s.name;
   report.file = s.file;
   report.seed = s.seed;
@@ -57,6 +60,7 @@ void RunSession::start(Strategy& strategy) {
       add_for_each_goal(g, object);
   }
   tree.add_observer(recorder);
+  tree.add_observer(progress);
 }
 
 bool RunSession::has_tag(const std::string& object, const std::string& tag) const {
@@ -80,6 +84,7 @@ void RunSession::add_for_each_goal(const GoalSpec& g, const std::string& object)
 void RunSession::on_world_report(const world::Report& r) {
   report.world_events.push_back(r);
   trace.world_event(r);
+  progress.note_world_event();
   if (r.kind != "AddObject") return;
   for (const auto& e : scenario.world.events) {
     if (e.name != r.name || e.kind != world::EventSpec::Kind::AddObject) continue;
@@ -124,6 +129,18 @@ bt::Status RunSession::tick() {
 void RunSession::snapshot(const std::string& label, const std::string& title) {
   if (!snapshots.enabled()) return;
   report.dot_files.push_back(snapshots.write(tree, label, title));
+}
+
+bool RunSession::answer_cycle(Strategy& strategy) {
+  const std::optional<CycleReport>& cycle = progress.cycle();
+  if (!cycle) return false;
+  if (strategy.answer_cycle(*cycle)) {
+    report.cycles_resolved.push_back(*cycle);
+    progress.responded();
+    return false;
+  }
+  report.livelock = *cycle;
+  return true;
 }
 
 RunReport RunSession::run() {
@@ -174,7 +191,13 @@ RunReport RunSession::run() {
     const bt::Status s = strategy.after_tick(tick(), outcome);
     log_planning_cpu();
     if (outcome) break;
-    if (s == bt::Status::Success && goals_hold()) {
+    progress.end_step();
+    if (answer_cycle(strategy)) {
+      outcome = Outcome::Livelock;
+      break;
+    }
+    if (s == bt::Status::Success && sim.time() + 1e-9 >= scenario.limits.min_sim_time &&
+        goals_hold()) {
       outcome = Outcome::GoalReached;
       break;
     }
@@ -195,6 +218,7 @@ RunReport RunSession::run() {
   report.outcome = *outcome;
   report.sim_time = sim.time();
   strategy.finish(report);
+  classify_end(report, progress.state_now());
   report.motion = ctx.stats();
   // Motion planning inside refinements and plan searches is already in the planner's CPU
   // time; what actions did when they started (re-planned routes, arm paths) is added here.

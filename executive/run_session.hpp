@@ -8,6 +8,7 @@
 #include "bt/tree.hpp"
 #include "executive/dot_snapshots.hpp"
 #include "executive/executive.hpp"
+#include "executive/progress_monitor.hpp"
 #include "executive/run_recorder.hpp"
 #include "executive/run_report.hpp"
 #include "executive/scenario.hpp"
@@ -68,11 +69,16 @@ class RunSession {
   TraceWriter trace;
   DotSnapshots snapshots;
   RunRecorder recorder;
+  /// Watches for cycles without progress; a cycle the strategy cannot answer ends the run as
+  /// a livelock, and a run cut off by its time limit reports what it was doing.
+  ProgressMonitor progress;
 
  private:
   bool has_tag(const std::string& object, const std::string& tag) const;
   void add_for_each_goal(const GoalSpec& g, const std::string& object);
   void on_world_report(const world::Report& r);
+  /// A cycle the monitor saw: the strategy's answer (true: it changed the tree, go on).
+  bool answer_cycle(Strategy& strategy);
 
   Strategy* strategy_ = nullptr;
   std::vector<planner::Literal> goals_;

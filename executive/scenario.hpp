@@ -44,18 +44,23 @@ struct SafetySpec {
   SourceMark mark;
 };
 
-/// How a run may end.
-enum class Outcome { GoalReached, Unachievable, TimeLimit };
+/// How a run may end. `Livelock`: the progress monitor saw the robot repeat a cycle of actions
+/// without progress, and the planner had nothing left to change (progress_monitor.hpp).
+enum class Outcome { GoalReached, Unachievable, TimeLimit, Livelock };
 
 /// Bounds of one run.
 struct Limits {
   double max_sim_time = 300.0;  ///< seconds of simulated time
-  double tick_hz = 10.0;        ///< control rate: ticks per simulated second
+  /// The run goes on at least this long (simulated seconds) even when every goal holds
+  /// earlier, so that later events and faults fire; the goals must still hold at the end.
+  double min_sim_time = 0.0;
+  double tick_hz = 10.0;  ///< control rate: ticks per simulated second
   std::size_t max_expansions = 200;
   std::size_t max_depth = 16;
   std::size_t max_tree_nodes = 20000;
   int max_retries_per_action = 3;
-  double battery_low = 20.0;  ///< `battery_ok` holds at or above this level
+  double battery_low = 20.0;   ///< `battery_ok` holds at or above this level
+  double wait_timeout = 30.0;  ///< seconds one attempt of a wait (WaitUntilClear) may take
 };
 
 /// One fact about a run that the `expect:` block asserts. Names may use `*` as a wildcard
@@ -90,6 +95,20 @@ struct Expectations {
   std::optional<std::size_t> min_expansions;
   /// For outcome Unachievable: the condition the run must name.
   std::optional<planner::Literal> unachievable_condition;
+  /// The run's failure class (failure_class.hpp); may use `*`.
+  std::optional<std::string> failure_class;
+  /// Bounds on the planner's counts: conflicts found, priority moves made.
+  std::optional<std::size_t> min_conflicts, max_conflicts;
+  std::optional<std::size_t> min_priority_moves, max_priority_moves;
+  /// The first action the run starts (a pattern, `*` allowed).
+  std::optional<std::string> first_action;
+  /// Bounds on the expansions of the conditions matching a pattern (`path_clear(*)`).
+  struct ExpansionsOf {
+    std::string condition;
+    std::optional<std::size_t> min, max;
+    SourceMark mark;
+  };
+  std::vector<ExpansionsOf> expansions_of;
   std::vector<ExpectedFact> facts;
   SourceMark mark;
 };

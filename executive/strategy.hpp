@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bt/status.hpp"
+#include "executive/progress_monitor.hpp"
 #include "executive/run_report.hpp"
 #include "planner/literal.hpp"
 
@@ -32,6 +33,11 @@ class Strategy {
   /// simulated time) as the executive does. Returns the status the step ends with; setting
   /// `outcome` ends the run.
   virtual bt::Status after_tick(bt::Status status, std::optional<Outcome>& outcome) = 0;
+
+  /// The progress monitor saw `cycle` (progress_monitor.hpp): change the tree so that it is
+  /// not repeated, and return true; false when nothing is left to change (the run then ends
+  /// as a livelock).
+  virtual bool answer_cycle(const CycleReport& /*cycle*/) { return false; }
 
   /// Expansions so far, for the progress line.
   virtual std::size_t expansions() const = 0;

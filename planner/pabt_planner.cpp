@@ -196,6 +196,8 @@ void PabtPlanner::add_alternatives(bt::PpaFallback& ppa, std::vector<ActionInsta
     report.alternatives.push_back(inst.name);
     effects.push_back({inst.name, inst.adds, inst.deletes});
   }
+  auto& kept = effects_[ppa.id()];
+  kept.insert(kept.end(), effects.begin(), effects.end());
   if (auto conflict = find_conflict(ppa, effects, literals_)) {
     report.conflict = *conflict;
     ++stats_.conflicts;
@@ -315,7 +317,11 @@ RefineResult PabtPlanner::refine() {
     bt::Node* node = tree_.find(id);
     if (node == nullptr || !tree_.is_attached(*node)) continue;
     int& tries = retries_[id];
-    if (tries >= limits_.max_retries_per_action) continue;
+    if (tries >= limits_.max_retries_per_action) {
+      // It failed on its last attempt: never start it again (its subtree moves on).
+      if (auto* action = dynamic_cast<bt::Action*>(node)) action->retire();
+      continue;
+    }
     ++tries;
     RefineResult r;
     r.action = std::string(node->name());
@@ -364,8 +370,12 @@ RefineResult PabtPlanner::refine() {
   //    world now become further alternatives.
   if (auto r = refresh_stale_subtree(candidates, sw)) return finish(std::move(*r));
 
-  // 6. Unachievable: name the first condition that cannot be expanded, or else the
-  //    shallowest failing condition.
+  // 6. Unachievable: name the deepest subtree whose ways were all tried to their last attempt
+  //    (what blocks, not the goal above it), else the first condition that cannot be
+  //    expanded, or else the shallowest failing condition.
+  if (auto exhausted = exhausted_subtree(candidates)) {
+    return finish(unachievable(exhausted->first, exhausted->second, sw));
+  }
   for (const Candidate& c : candidates) {
     const auto it = dead_literals_.find(c.node->literal());
     if (it != dead_literals_.end()) return finish(unachievable(it->first, it->second, sw));
@@ -375,6 +385,79 @@ RefineResult PabtPlanner::refine() {
                                "every alternative failed and no action can be retried", sw));
   }
   return finish(unachievable({"goal", {}}, "the tree failed without a failing condition", sw));
+}
+
+namespace {
+
+// "Place(arm, cube, goal_zone#3)" → "Place(arm, cube, goal_zone)": the same action with
+// another sample.
+std::string without_samples(std::string_view name) {
+  std::string out;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    if (name[i] == '#' && i + 1 < name.size() && name[i + 1] >= '0' && name[i + 1] <= '9') {
+      while (i + 1 < name.size() && name[i + 1] >= '0' && name[i + 1] <= '9')
+        ++i;
+      continue;
+    }
+    out += name[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::pair<Literal, std::string>> PabtPlanner::exhausted_subtree(
+    const std::vector<Candidate>& candidates) const {
+  for (auto c = candidates.rbegin(); c != candidates.rend(); ++c) {  // deepest first
+    if (!is_expanded_node(*c->node)) continue;
+    const auto& ppa = *static_cast<const bt::PpaFallback*>(c->node->parent());
+    std::string why;
+    bool all_retired = ppa.child_count() > 1;
+    for (std::size_t i = 1; all_retired && i < ppa.child_count(); ++i) {
+      const bt::Node& alternative = ppa.child(i);
+      const auto kids = alternative.children();
+      const bt::Node* leaf = kids.empty() ? &alternative : kids.back();
+      const auto* action = dynamic_cast<const bt::Action*>(leaf);
+      all_retired = action != nullptr && action->retired();
+      if (!all_retired) break;
+      std::string failed;
+      if (const auto* planned = dynamic_cast<const PlannedAction*>(action))
+        failed = planned->why_failed();
+      why += (why.empty() ? "" : "; ") + std::string(action->name()) + " failed on attempt " +
+             std::to_string(limits_.max_retries_per_action) + " of " +
+             std::to_string(limits_.max_retries_per_action) +
+             (failed.empty() ? std::string() : ": " + failed);
+    }
+    if (all_retired) return std::make_pair(c->node->literal(), "every way was tried: " + why);
+  }
+  return std::nullopt;
+}
+
+std::size_t PabtPlanner::resolve_cycle(const std::vector<std::string>& actions) {
+  Stopwatch sw;
+  std::set<std::string> wanted;
+  for (const std::string& a : actions)
+    wanted.insert(without_samples(a));
+  std::size_t moved = 0;
+  for (auto& [id, effects] : effects_) {
+    bt::Node* node = tree_.find(id);
+    auto* ppa = dynamic_cast<bt::PpaFallback*>(node);
+    if (ppa == nullptr || !tree_.is_attached(*ppa)) continue;
+    const bool involved = std::any_of(effects.begin(), effects.end(), [&](const ActionEffects& e) {
+      return wanted.count(without_samples(e.action)) != 0;
+    });
+    if (!involved || !find_conflict(*ppa, effects, literals_)) continue;
+    ++stats_.conflicts;
+    std::vector<PriorityMove> moves;
+    increase_priority(
+        tree_, *ppa, effects, literals_, safety_count_, limits_.max_priority_moves, moves,
+        [this](const Literal& served) -> bt::ControlNode& { return make_guard(served); });
+    stats_.priority_moves += moves.size();
+    moved += moves.size();
+  }
+  stats_.cpu_seconds += sw.cpu_seconds();
+  recorder_->clear();
+  return moved;
 }
 
 }  // namespace pabt::planner

@@ -49,6 +49,17 @@ namespace pabt::planner {
 ///    `PlannerLimits::max_retries_per_action` times per literal; counted as an expansion.
 /// 6. Otherwise the goal is **unachievable**: the result names the condition and the reason
 ///    (no template achieves it, no instance applies, a bound was hit, every alternative failed).
+///    A failing PPA subtree whose every alternative's action has used up its attempts is named
+///    first, deepest first, with why its actions last failed: what blocks is named (the route
+///    and the mover parked on it), not the goal above it.
+///
+/// An action that fails again after its last attempt (`max_retries_per_action`) is retired
+/// (`bt::Action::retire`): it is never started again, and its PPA subtree moves on to its
+/// next alternative.
+///
+/// `resolve_cycle()` is the planner's answer to a livelock the executive saw (the robot
+/// repeating actions without progress): the conflicts of the subtrees of those actions are
+/// checked again against the tree as it is now, and resolved by IncreasePriority.
 ///
 /// Each literal is expanded at most once (step 3 aside), which bounds the growth; the limits
 /// in `PlannerLimits` bound it further.
@@ -72,6 +83,14 @@ class PabtPlanner {
 
   /// One refinement after a tick whose root returned FAILURE (see the class comment).
   RefineResult refine();
+
+  /// The executive saw the actions named in `actions` (instance names, as the tree names them,
+  /// `#n` suffixes of samples ignored) repeat without progress. Checks the conflicts of every
+  /// PPA subtree with one of them among its alternatives again, against the tree as it is now,
+  /// and resolves them by IncreasePriority (a condition that one of them undoes gets
+  /// protected: what undoes it moves ahead of it). Returns the priority moves made: none
+  /// means the planner has nothing left to change.
+  std::size_t resolve_cycle(const std::vector<std::string>& actions);
 
   /// A condition node for `literal`, bound through the domain (for hand-built subtrees, such
   /// as safety subtrees, so that the planner can see what they achieve).
@@ -126,6 +145,11 @@ class PabtPlanner {
   std::set<bt::NodeId> guards_;        // `unless` conditions of goals: never expanded
   std::map<bt::NodeId, int> retries_;  // action node → resamples/retries so far
   std::map<Literal, int> refreshes_;   // expanded literal → times its achievers were recomputed
+  // PPA subtree → the effects of its alternatives' actions, for resolve_cycle's second look.
+  std::map<bt::NodeId, std::vector<ActionEffects>> effects_;
+  // Failing expanded conditions whose every alternative's action is retired, as a reason.
+  std::optional<std::pair<Literal, std::string>> exhausted_subtree(
+      const std::vector<Candidate>& candidates) const;
   LiteralIndex literals_;
   std::size_t tree_nodes_ = 0;  // attached nodes, kept up to date without walking the tree
   PlannerStats stats_;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include "bt/action.hpp"
 #include "planner/literal.hpp"
 
@@ -18,6 +20,9 @@ class PlannedAction : public bt::Action {
   /// (`reachable(arm, goal_zone#2)` for the placement `goal_zone#2` a Place sampled): when
   /// nothing can achieve such a precondition, drawing new parameters may help.
   virtual bool samples_decide(const Literal& /*literal*/) const { return false; }
+  /// Why the last attempt failed, naming what stood in the way where the action knows it
+  /// ("the route to 'goal_zone#1' is still blocked by 'cart'"); empty when it does not say.
+  virtual std::string why_failed() const { return {}; }
 };
 
 }  // namespace pabt::planner

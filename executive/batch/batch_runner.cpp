@@ -105,7 +105,10 @@ ResultLine finish(const Job& job, const Running& r, const ChildExit& exit,
   if (exited_normally && (exit.exit_code == 0 || exit.exit_code == 1)) why += ", but no report";
   const std::string message = last_line(err_text);
   if (!message.empty()) why += ": " + message;
-  return result_from_error(job, r.info.scenario, r.info.expected_outcome, why, exit.wall_seconds);
+  return result_from_error(job, r.info.scenario, r.info.expected_outcome, why, exit.wall_seconds,
+                           exit.timed_out                           ? "timeout"
+                           : exited_normally && exit.exit_code == 2 ? "bad_input"
+                                                                    : "crash");
 }
 
 }  // namespace
@@ -168,8 +171,8 @@ BatchSummary run_batch(const std::vector<Job>& jobs, const BatchOptions& options
       const Job& job = jobs[position];
       JobInfo info = describe(job);
       if (!info.load_error.empty()) {
-        deliver(position,
-                result_from_error(job, info.scenario, info.expected_outcome, info.load_error, 0.0));
+        deliver(position, result_from_error(job, info.scenario, info.expected_outcome,
+                                            info.load_error, 0.0, "bad_input"));
         changed = true;
         continue;
       }

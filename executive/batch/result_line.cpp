@@ -116,6 +116,7 @@ ResultLine result_from_report(const Job& job, const std::string& report_json,
   if (const auto u = r.find("unachievable"); u != r.end() && u->is_object()) {
     line.unachievable_condition = field<std::string>(*u, "condition");
   }
+  line.failure_class = field<std::string>(r, "failure_class");
   line.planner_calls = array_field(r, "refinements").size() + array_field(r, "plans").size();
   for (const Json& w : array_field(r, "world_events")) {
     Disturbance d;
@@ -130,7 +131,7 @@ ResultLine result_from_report(const Job& job, const std::string& report_json,
 
 ResultLine result_from_error(const Job& job, const std::string& scenario,
                              const std::string& expected_outcome, const std::string& error,
-                             double wall_seconds) {
+                             double wall_seconds, const std::string& failure_class) {
   ResultLine line;
   line.job = job.index;
   line.scenario = scenario;
@@ -142,6 +143,7 @@ ResultLine result_from_error(const Job& job, const std::string& scenario,
   line.expected_outcome = expected_outcome;
   line.error = error.empty() ? "the run failed without a message" : error;
   line.wall_seconds = wall_seconds;
+  line.failure_class = failure_class;
   return line;
 }
 
@@ -177,6 +179,7 @@ std::string to_json_line(const ResultLine& l) {
   j["tree_nodes"] = nullable(r, l.tree_nodes);
   j["conflicts"] = nullable(r, l.conflicts);
   j["unachievable_condition"] = nullable_text(l.unachievable_condition);
+  j["failure_class"] = nullable_text(l.failure_class);
   Json& ds = j["disturbances"] = Json::array();
   for (const Disturbance& d : l.disturbances) {
     ds.push_back({{"name", d.name},
@@ -247,6 +250,7 @@ ResultLine parse_result_line(const std::string& text) {
     l.planner_ik_solves = field<std::size_t>(j, "planner_ik_solves");
     l.halts = field<std::size_t>(j, "halts");
     l.tree_nodes = field<std::size_t>(j, "tree_nodes");
+    l.failure_class = field<std::string>(j, "failure_class");
     l.conflicts = field<std::size_t>(j, "conflicts");
     l.unachievable_condition = field<std::string>(j, "unachievable_condition");
     for (const Json& d : array_field(j, "disturbances")) {

@@ -85,6 +85,10 @@ struct ResultLine {
   std::size_t tree_nodes = 0;
   std::size_t conflicts = 0;
   std::string unachievable_condition;
+  /// Why a run missed its goal (docs/batch.md, "Failure classes"): the report's class
+  /// (`livelock`, `unachievable:<predicate>`, `time_limit:<what went on>`), or for a run
+  /// without a report `bad_input`, `timeout` or `crash`; empty when the goal was reached.
+  std::string failure_class;
   std::vector<Disturbance> disturbances;  ///< in the order they fired
 
   const Disturbance* first_disturbance() const;
@@ -97,11 +101,12 @@ struct ResultLine {
 ResultLine result_from_report(const Job& job, const std::string& report_json,
                               const std::string& expected_outcome);
 
-/// The line for a run that gave no report: a scenario that does not load, an executive that
-/// threw, a child that crashed or timed out.
+/// The line for a run that gave no report: a scenario that does not load (`failure_class`
+/// "bad_input"), an executive that threw or a child that crashed ("crash"), a child that
+/// timed out ("timeout").
 ResultLine result_from_error(const Job& job, const std::string& scenario,
                              const std::string& expected_outcome, const std::string& error,
-                             double wall_seconds);
+                             double wall_seconds, const std::string& failure_class = "crash");
 
 /// One line of JSON, without the newline; fields always in the same order.
 std::string to_json_line(const ResultLine& line);

@@ -89,16 +89,24 @@ void print_summary(const executive::RunReport& r, std::ostream& out) {
     case executive::Outcome::TimeLimit:
       out << "time limit reached, goal not reached";
       break;
+    case executive::Outcome::Livelock:
+      out << "livelock";
+      break;
   }
   out << "\n";
+  if (!r.failure_class.empty()) {
+    out << "  failure class " << r.failure_class;
+    if (r.outcome != executive::Outcome::Unachievable) out << ": " << r.end_cause;
+    out << "\n";
+  }
   const double rtf = r.wall_seconds > 0 ? r.sim_time / r.wall_seconds : 0.0;
   out << std::fixed << std::setprecision(1) << "  simulated " << r.sim_time << " s, wall "
       << std::setprecision(2) << r.wall_seconds << " s (" << std::setprecision(0) << rtf
       << "x real time), seed " << r.seed << "\n";
   out << "  ticks " << r.ticks << ", expansions " << r.planner.expansions << ", conflicts "
       << r.planner.conflicts << ", priority moves " << r.planner.priority_moves << ", resamples "
-      << r.planner.resamples + r.planner.retries << ", motion plans " << r.motion_plans()
-      << ", halts " << r.halts << ", tree " << r.tree_nodes << " nodes\n";
+      << r.planner.resamples << ", retries " << r.planner.retries << ", motion plans "
+      << r.motion_plans() << ", halts " << r.halts << ", tree " << r.tree_nodes << " nodes\n";
   if (r.executive == "replan") {
     std::size_t nodes = 0;
     for (const auto& p : r.plans)

@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "executive/batch/failure_table.hpp"
 #include "executive/batch/summary.hpp"
 #include "executive/batch/summary_plots.hpp"
 #include "executive/cli/commands.hpp"
@@ -27,6 +28,7 @@ void add_summarize_command(CLI::App& app, int& exit_code) {
       }
       const batch::Summary summary = batch::summarize(lines);
       batch::print_summary(summary, std::cout, *markdown);
+      batch::print_failure_classes(lines, std::cout, *markdown);
       if (!svg_dir->empty()) {
         for (const auto& p : batch::write_summary_plots(summary, *svg_dir))
           std::cout << "plot: " << p.string() << "\n";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "planner/manipulation/arm_steps.hpp"
 
@@ -127,18 +128,28 @@ std::vector<WorldAction::Step> RechargeAction::script() {
 
 bool WaitAction::blocked_by_a_mover_or_nothing() {
   const auto blocker = ctx_.route_blocker(place_);
+  if (blocker && !blocker->body.empty()) blocker_ = blocker->body;
   return !blocker || blocker->category == world::BodyCategory::Mover;
 }
 
 bt::Status WaitAction::on_start() {
   started_ = ctx_.sim().time();
-  return blocked_by_a_mover_or_nothing() ? bt::Status::Running : bt::Status::Failure;
+  if (blocked_by_a_mover_or_nothing()) return bt::Status::Running;
+  failure_ = "the route to '" + place_ + "' is blocked by '" + blocker_ + "', not by a mover";
+  return bt::Status::Failure;
 }
 
 bt::Status WaitAction::on_running() {
-  if (!blocked_by_a_mover_or_nothing()) return bt::Status::Failure;
-  return ctx_.sim().time() - started_ > ctx_.params().wait_timeout ? bt::Status::Failure
-                                                                   : bt::Status::Running;
+  if (!blocked_by_a_mover_or_nothing()) {
+    failure_ = "the route to '" + place_ + "' is blocked by '" + blocker_ + "', not by a mover";
+    return bt::Status::Failure;
+  }
+  if (ctx_.sim().time() - started_ <= ctx_.params().wait_timeout) return bt::Status::Running;
+  char waited[32];
+  std::snprintf(waited, sizeof waited, "%.1f s", ctx_.params().wait_timeout);
+  failure_ = "the route to '" + place_ + "' is still blocked by '" + blocker_ + "' after " +
+             waited + " (limits.wait_timeout)";
+  return bt::Status::Failure;
 }
 
 }  // namespace pabt::planner::manipulation

@@ -84,9 +84,12 @@ class WaitAction final : public PlannedAction {
   bt::Status on_running() override;
   void on_halted() override {}
   bool blocked_by_a_mover_or_nothing();
+  std::string why_failed() const override { return failure_; }
   ManipulationContext& ctx_;
   std::string place_;
   double started_ = 0.0;
+  std::string blocker_;  // what blocked the route last
+  std::string failure_;
 };
 
 }  // namespace pabt::planner::manipulation

@@ -3,6 +3,7 @@
 pabt_add_unit_tests(pabt_batch_tests LAYER batch
   SOURCES
     batch_runner_test.cpp
+    failure_table_test.cpp
     job_list_test.cpp
     plot_axis_test.cpp
     result_line_test.cpp

@@ -193,6 +193,34 @@ TEST(ResultLine, AnErrorLineHasNoMetrics) {
   EXPECT_FALSE(result_from_error(job(), "slip", "", "", 0).error.empty());
 }
 
+TEST(ResultLine, TheFailureClassRoundTripsAndAGoalReachedHasNone) {
+  // A run that missed its goal: its report's class is carried to the line and back.
+  std::string livelock = kReport;
+  livelock.replace(livelock.find(R"("outcome": "goal_reached")"),
+                   std::string(R"("outcome": "goal_reached")").size(),
+                   R"("outcome": "livelock", "failure_class": "livelock")");
+  const ResultLine a = result_from_report(job(), livelock, "goal_reached");
+  EXPECT_EQ(a.outcome, "livelock");
+  EXPECT_EQ(a.failure_class, "livelock");
+  const std::string text = to_json_line(a);
+  EXPECT_NE(text.find(R"("failure_class":"livelock")"), std::string::npos) << text;
+  const ResultLine b = parse_result_line(text);
+  EXPECT_EQ(b.failure_class, "livelock");
+  EXPECT_EQ(to_json_line(b), text);
+
+  const ResultLine reached = result_from_report(job(), kReport, "goal_reached");
+  EXPECT_TRUE(reached.failure_class.empty());
+  EXPECT_NE(to_json_line(reached).find(R"("failure_class":null)"), std::string::npos);
+  EXPECT_TRUE(parse_result_line(to_json_line(reached)).failure_class.empty());
+
+  // A run without a report: a crash unless the caller says otherwise.
+  EXPECT_EQ(result_from_error(job(), "slip", "goal_reached", "signal 11", 1.0).failure_class,
+            "crash");
+  const ResultLine timeout =
+      result_from_error(job(), "slip", "goal_reached", "timed out", 1.0, "timeout");
+  EXPECT_EQ(parse_result_line(to_json_line(timeout)).failure_class, "timeout");
+}
+
 TEST(ResultLine, RejectsWhatIsNoResult) {
   EXPECT_THROW(parse_result_line("{}"), std::runtime_error);
   EXPECT_THROW(parse_result_line("{\"job\": 1}"), std::runtime_error);

@@ -16,5 +16,6 @@ pabt_add_unit_tests(pabt_executive_tests LAYER executive
   SOURCES
     executive_run_test.cpp
     expectations_test.cpp
+    progress_monitor_test.cpp
     replan_executive_test.cpp
   LIBS pabt_executive)

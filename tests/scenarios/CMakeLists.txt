@@ -7,6 +7,15 @@ foreach(file IN LISTS scenario_files)
   set_tests_properties(scenario.${name} PROPERTIES LABELS scenario TIMEOUT 300)
 endforeach()
 
+# Scenes written from the docs alone that livelocked or hung before the progress monitor and
+# the bounds on retries and waits (issue 19): each must end with a named outcome.
+file(GLOB robust_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/robust/*.yaml")
+foreach(file IN LISTS robust_files)
+  get_filename_component(name "${file}" NAME_WE)
+  add_test(NAME scenario.robust.${name} COMMAND pabt test "${file}")
+  set_tests_properties(scenario.robust.${name} PROPERTIES LABELS scenario TIMEOUT 300)
+endforeach()
+
 # The CLI end to end: exit codes, bad input messages, DOT and XML output, determinism.
 add_test(NAME cli.end_to_end
   COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}

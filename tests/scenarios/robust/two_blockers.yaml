@@ -1,0 +1,43 @@
+name: two_blockers
+description: >
+  Written from the docs alone (issue 19): blocking_cube with two blockers side by side in the
+  doorway. Clearing the first does not clear the way; the second must get its own subtree.
+seed: 3
+
+robot:
+  urdf: ../../../scenarios/robots/single_arm.urdf
+  start: {x: -2.2, y: {uniform: [-0.3, 0.3]}, theta: 0.0}
+  arm_start: {arm: [0.0, -1.2, 2.4, 0.3]}
+  holding: {arm: arm, object: cube}
+
+floor: {min: [-4, -3], max: [4, 3]}
+
+furniture:
+  - {name: wall_left, size: [0.1, 2.6, 0.8], position: [0.0, -1.7, 0.4], color: grey}
+  - {name: wall_right, size: [0.1, 2.6, 0.8], position: [0.0, 1.7, 0.4], color: grey}
+
+objects:
+  - {name: cube, shape: box, size: [0.05, 0.05, 0.05], position: [-1.8, 0.0, 0.4], color: green}
+  - {name: blocker_a, shape: box, size: [0.06, 0.06, 0.06], position: [0.0, -0.2, 0.03], color: blue}
+  - {name: blocker_b, shape: box, size: [0.06, 0.06, 0.06], position: [0.0, 0.2, 0.03], color: blue}
+
+regions:
+  - {name: goal_zone, min: [1.8, -0.3, 0.0], max: [2.4, 0.3, 0.3]}
+
+goals:
+  - in_region(cube, goal_zone)
+
+limits: {max_sim_time: 250}
+
+# Before the progress monitor the robot alternated Pick/MoveAside of blocker_a and then two
+# MoveTo preempting each other every tick until the time limit (250 s, 6661 halts). The
+# planner's answer to the cycle (re-checking the conflicts of its actions' subtrees) finds
+# nothing to move, so the run now ends at once as a livelock naming the cycle. Reaching the
+# goal needs the second blocker to get its own subtree: not done yet.
+expect:
+  outcome: livelock
+  max_sim_time: 40
+  failure_class: livelock
+  facts:
+    - started: "MoveAside(arm, blocker_a, *)"
+    - never_started: "MoveAside(arm, blocker_b, *)"
