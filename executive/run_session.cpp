@@ -214,11 +214,12 @@ RunReport RunSession::run() {
     on_world_report(r);
   // The final snapshot shows the statuses of the last tick; then the robot is left at rest.
   snapshot("final", scenario.name + ": final tree (" + std::string(to_string(*outcome)) + ")");
+  const ProgressMonitor::State end_state = progress.state_now();  // before the halt stops it
   tree.halt();
   report.outcome = *outcome;
   report.sim_time = sim.time();
   strategy.finish(report);
-  classify_end(report, progress.state_now());
+  classify_end(report, end_state);
   report.motion = ctx.stats();
   // Motion planning inside refinements and plan searches is already in the planner's CPU
   // time; what actions did when they started (re-planned routes, arm paths) is added here.

@@ -76,6 +76,30 @@ TEST(ExecutiveRun, TimeLimitEndsTheRun) {
       << "10 Hz from t = 0, plus a re-tick per expansion";
 }
 
+TEST(ExecutiveRun, ATimeLimitNamesWhatWentOnAndAFailureClass) {
+  Scenario s = pick_and_place();
+  RunOptions o;
+  o.max_sim_time = 1.0;
+  const RunReport r = Executive(s, o).run();
+  ASSERT_EQ(r.outcome, Outcome::TimeLimit);
+  // One second in, the robot drives to the cube.
+  EXPECT_EQ(r.failure_class, "time_limit:running:MoveTo");
+  EXPECT_THAT(r.end_cause, ::testing::HasSubstr("'MoveTo(arm, cube)' running since 0.0 s"));
+  const RunReport reached = Executive(pick_and_place()).run();
+  EXPECT_TRUE(reached.failure_class.empty());
+  EXPECT_TRUE(reached.end_cause.empty());
+}
+
+TEST(ExecutiveRun, MinSimTimeKeepsARunGoingAfterItsGoalsHold) {
+  Scenario s = pick_and_place();
+  s.world.objects.front().position = {-1.2, -1.2, 0.025};  // in the zone from the start
+  EXPECT_EQ(Executive(s).run().sim_time, 0.0) << "the goal holds at once";
+  s.limits.min_sim_time = 2.5;
+  const RunReport r = Executive(s).run();
+  EXPECT_EQ(r.outcome, Outcome::GoalReached);
+  EXPECT_NEAR(r.sim_time, 2.5, 1e-9);
+}
+
 TEST(ExecutiveRun, SnapshotsAfterEveryRefinementAndTheSameSeedGivesTheSameTrace) {
   const auto dir = std::filesystem::temp_directory_path() / "pabt_executive_run_test";
   std::filesystem::remove_all(dir);

@@ -115,5 +115,44 @@ TEST_F(Fixture, FallbackOverReadsTheFinalTree) {
               ElementsAre(HasSubstr("no PPA subtree has exactly those alternatives")));
 }
 
+TEST_F(Fixture, AnUnachievableConditionMayUseAWildcard) {
+  report.outcome = Outcome::Unachievable;
+  report.unachievable_condition = planner::parse_literal("arm_ok(left)");
+  expect.outcome = Outcome::Unachievable;
+  expect.unachievable_condition = planner::Literal{"arm_ok", {"*"}};  // as the docs write it
+  EXPECT_THAT(unmet_expectations(expect, report, tree), IsEmpty());
+  expect.unachievable_condition = planner::Literal{"arm_ok", {"right"}};
+  EXPECT_THAT(unmet_expectations(expect, report, tree),
+              ElementsAre("s.yaml:30:3: expected the run to name 'arm_ok(right)' unachievable, "
+                          "but it named 'arm_ok(left)'"));
+}
+
+TEST_F(Fixture, CountsTheFirstActionTheFailureClassAndExpansionsOfOneCondition) {
+  report.planner.conflicts = 2;
+  report.planner.priority_moves = 5;
+  report.outcome = Outcome::Livelock;
+  report.failure_class = "livelock";
+  expect.min_conflicts = 1;
+  expect.max_conflicts = 2;
+  expect.max_priority_moves = 5;
+  expect.first_action = "MoveTo(arm, *)";
+  expect.failure_class = "live*";
+  expect.expansions_of = {{"holding(*)", 1, 1, {"s.yaml", 50, 5}}};
+  EXPECT_THAT(unmet_expectations(expect, report, tree), IsEmpty());
+
+  expect.min_conflicts = 3;
+  expect.min_priority_moves = 6;
+  expect.first_action = "Pick(*)";
+  expect.failure_class = "unachievable:*";
+  expect.expansions_of = {{"path_clear(*)", 1, std::nullopt, {"s.yaml", 50, 5}}};
+  EXPECT_THAT(unmet_expectations(expect, report, tree),
+              ElementsAre("s.yaml:30:3: expected failure class 'unachievable:*', got 'livelock'",
+                          "s.yaml:30:3: expected at least 3 conflicts, got 2",
+                          "s.yaml:30:3: expected at least 6 priority moves, got 5",
+                          "s.yaml:50:5: expected at least 1 expansions of 'path_clear(*)', got 0",
+                          "s.yaml:30:3: expected the first action to be 'Pick(*)', but it was "
+                          "'MoveTo(arm, cube)'"));
+}
+
 }  // namespace
 }  // namespace pabt::executive
