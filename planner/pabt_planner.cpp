@@ -438,26 +438,60 @@ std::size_t PabtPlanner::resolve_cycle(const std::vector<std::string>& actions) 
   std::set<std::string> wanted;
   for (const std::string& a : actions)
     wanted.insert(without_samples(a));
-  std::size_t moved = 0;
+  std::vector<bt::PpaFallback*> involved;
   for (auto& [id, effects] : effects_) {
-    bt::Node* node = tree_.find(id);
-    auto* ppa = dynamic_cast<bt::PpaFallback*>(node);
+    auto* ppa = dynamic_cast<bt::PpaFallback*>(tree_.find(id));
     if (ppa == nullptr || !tree_.is_attached(*ppa)) continue;
-    const bool involved = std::any_of(effects.begin(), effects.end(), [&](const ActionEffects& e) {
-      return wanted.count(without_samples(e.action)) != 0;
-    });
-    if (!involved || !find_conflict(*ppa, effects, literals_)) continue;
+    if (std::any_of(effects.begin(), effects.end(), [&](const ActionEffects& e) {
+          return wanted.count(without_samples(e.action)) != 0;
+        }))
+      involved.push_back(ppa);
+  }
+  // First: protect what the cycle undoes, by the priority increase against what conflicts now.
+  std::size_t changes = 0;
+  for (bt::PpaFallback* ppa : involved) {
+    const std::vector<ActionEffects> effects = effects_[ppa->id()];
+    if (!find_conflict(*ppa, effects, literals_)) continue;
     ++stats_.conflicts;
     std::vector<PriorityMove> moves;
     increase_priority(
         tree_, *ppa, effects, literals_, safety_count_, limits_.max_priority_moves, moves,
         [this](const Literal& served) -> bt::ControlNode& { return make_guard(served); });
     stats_.priority_moves += moves.size();
-    moved += moves.size();
+    changes += moves.size();
+  }
+  // Else: a condition of those subtrees that fails now may need what its achievers, computed
+  // from the world as it was, do not do (a second blocker on the route, seen only once the
+  // first is lifted): its achievers from the world now become further alternatives.
+  for (std::size_t i = 0; changes == 0 && i < involved.size(); ++i) {
+    bt::PpaFallback& ppa = *involved[i];
+    const auto* condition = dynamic_cast<const LiteralCondition*>(ppa.condition());
+    if (condition == nullptr) continue;
+    const Literal lit = condition->literal();
+    if (domain_.bind(lit)()) continue;
+    if (stats_.expansions >= limits_.max_expansions || tree_nodes_ >= limits_.max_tree_nodes) break;
+    int& refreshes = refreshes_[lit];
+    if (refreshes >= limits_.max_retries_per_action) continue;
+    std::set<std::string> present;
+    for (const bt::Node* alternative : ppa.children())
+      present.insert(std::string(alternative->name()));
+    std::string why_not;
+    std::vector<ActionInstance> fresh = domain_.achievers(lit, why_not);
+    std::erase_if(fresh, [&](const ActionInstance& x) { return present.count(x.name) != 0; });
+    if (fresh.empty()) continue;
+    ++refreshes;
+    ExpansionReport report;
+    report.condition = lit;
+    report.condition_node = condition->id();
+    report.depth = ppa_depth(*condition);
+    report.refreshed = true;
+    add_alternatives(ppa, std::move(fresh), report, sw);
+    ++stats_.expansions;
+    changes += report.alternatives.size();
   }
   stats_.cpu_seconds += sw.cpu_seconds();
   recorder_->clear();
-  return moved;
+  return changes;
 }
 
 }  // namespace pabt::planner

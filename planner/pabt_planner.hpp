@@ -88,8 +88,11 @@ class PabtPlanner {
   /// `#n` suffixes of samples ignored) repeat without progress. Checks the conflicts of every
   /// PPA subtree with one of them among its alternatives again, against the tree as it is now,
   /// and resolves them by IncreasePriority (a condition that one of them undoes gets
-  /// protected: what undoes it moves ahead of it). Returns the priority moves made: none
-  /// means the planner has nothing left to change.
+  /// protected: what undoes it moves ahead of it). When nothing moves, a condition of those
+  /// subtrees that fails now gets the achievers the world offers now as further alternatives
+  /// (once per literal within `max_retries_per_action`, counted as an expansion: a second
+  /// blocker on the route, seen only when the first is lifted). Returns the changes made
+  /// (priority moves, alternatives added): none means the planner has nothing left to change.
   std::size_t resolve_cycle(const std::vector<std::string>& actions);
 
   /// A condition node for `literal`, bound through the domain (for hand-built subtrees, such

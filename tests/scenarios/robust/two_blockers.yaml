@@ -30,14 +30,15 @@ goals:
 limits: {max_sim_time: 250}
 
 # Before the progress monitor the robot alternated Pick/MoveAside of blocker_a and then two
-# MoveTo preempting each other every tick until the time limit (250 s, 6661 halts). The
-# planner's answer to the cycle (re-checking the conflicts of its actions' subtrees) finds
-# nothing to move, so the run now ends at once as a livelock naming the cycle. Reaching the
-# goal needs the second blocker to get its own subtree: not done yet.
+# MoveTo preempting each other every tick until the time limit (250 s, 6661 halts). Now the
+# monitor sees the cycle within about 20 s; the planner's answer (re-check the conflicts of the
+# cycle's subtrees; else give the failing route the achievers the world offers now) runs once
+# or twice, the robot falls into another cycle, and the run ends as a livelock naming it. The
+# goal is not reached yet (the baseline reaches it in 28-46 s, seeds 1-5): what is expected
+# here is a named end, not a success.
 expect:
   outcome: livelock
   max_sim_time: 40
   failure_class: livelock
   facts:
     - started: "MoveAside(arm, blocker_a, *)"
-    - never_started: "MoveAside(arm, blocker_b, *)"
