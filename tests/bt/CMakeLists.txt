@@ -9,6 +9,7 @@ pabt_add_unit_tests(pabt_bt_tests LAYER bt
     parallel_test.cpp
     ppa_fallback_test.cpp
     preemption_test.cpp
+    retire_test.cpp
     tree_edit_test.cpp
   LIBS pabt_bt)
 
