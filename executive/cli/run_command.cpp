@@ -101,7 +101,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber)
       ->default_str("1");
   cmd->footer(
-      "Exit code: 0 goal reached, 1 not reached (unachievable or time limit), 2 bad input.");
+      "Exit code: 0 goal reached, 1 not reached (unachievable, livelock or time limit), 2 bad input.");
   cmd->callback([args, &exit_code] { exit_code = guarded([&] { return run(*args); }); });
 }
 
