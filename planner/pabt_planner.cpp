@@ -196,6 +196,8 @@ void PabtPlanner::add_alternatives(bt::PpaFallback& ppa, std::vector<ActionInsta
     report.alternatives.push_back(inst.name);
     effects.push_back({inst.name, inst.adds, inst.deletes});
   }
+  auto& kept = effects_[ppa.id()];
+  kept.insert(kept.end(), effects.begin(), effects.end());
   if (auto conflict = find_conflict(ppa, effects, literals_)) {
     report.conflict = *conflict;
     ++stats_.conflicts;
@@ -315,7 +317,11 @@ RefineResult PabtPlanner::refine() {
     bt::Node* node = tree_.find(id);
     if (node == nullptr || !tree_.is_attached(*node)) continue;
     int& tries = retries_[id];
-    if (tries >= limits_.max_retries_per_action) continue;
+    if (tries >= limits_.max_retries_per_action) {
+      // It failed on its last attempt: never start it again (its subtree moves on).
+      if (auto* action = dynamic_cast<bt::Action*>(node)) action->retire();
+      continue;
+    }
     ++tries;
     RefineResult r;
     r.action = std::string(node->name());
@@ -364,8 +370,12 @@ RefineResult PabtPlanner::refine() {
   //    world now become further alternatives.
   if (auto r = refresh_stale_subtree(candidates, sw)) return finish(std::move(*r));
 
-  // 6. Unachievable: name the first condition that cannot be expanded, or else the
-  //    shallowest failing condition.
+  // 6. Unachievable: name the deepest subtree whose ways were all tried to their last attempt
+  //    (what blocks, not the goal above it), else the first condition that cannot be
+  //    expanded, or else the shallowest failing condition.
+  if (auto exhausted = exhausted_subtree(candidates)) {
+    return finish(unachievable(exhausted->first, exhausted->second, sw));
+  }
   for (const Candidate& c : candidates) {
     const auto it = dead_literals_.find(c.node->literal());
     if (it != dead_literals_.end()) return finish(unachievable(it->first, it->second, sw));
@@ -375,6 +385,113 @@ RefineResult PabtPlanner::refine() {
                                "every alternative failed and no action can be retried", sw));
   }
   return finish(unachievable({"goal", {}}, "the tree failed without a failing condition", sw));
+}
+
+namespace {
+
+// "Place(arm, cube, goal_zone#3)" → "Place(arm, cube, goal_zone)": the same action with
+// another sample.
+std::string without_samples(std::string_view name) {
+  std::string out;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    if (name[i] == '#' && i + 1 < name.size() && name[i + 1] >= '0' && name[i + 1] <= '9') {
+      while (i + 1 < name.size() && name[i + 1] >= '0' && name[i + 1] <= '9')
+        ++i;
+      continue;
+    }
+    out += name[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::pair<Literal, std::string>> PabtPlanner::exhausted_subtree(
+    const std::vector<Candidate>& candidates) const {
+  for (auto c = candidates.rbegin(); c != candidates.rend(); ++c) {  // deepest first
+    if (!is_expanded_node(*c->node)) continue;
+    const auto& ppa = *static_cast<const bt::PpaFallback*>(c->node->parent());
+    std::string why;
+    bool all_retired = ppa.child_count() > 1;
+    for (std::size_t i = 1; all_retired && i < ppa.child_count(); ++i) {
+      const bt::Node& alternative = ppa.child(i);
+      const auto kids = alternative.children();
+      const bt::Node* leaf = kids.empty() ? &alternative : kids.back();
+      const auto* action = dynamic_cast<const bt::Action*>(leaf);
+      all_retired = action != nullptr && action->retired();
+      if (!all_retired) break;
+      std::string failed;
+      if (const auto* planned = dynamic_cast<const PlannedAction*>(action))
+        failed = planned->why_failed();
+      why += (why.empty() ? "" : "; ") + std::string(action->name()) + " failed on attempt " +
+             std::to_string(limits_.max_retries_per_action) + " of " +
+             std::to_string(limits_.max_retries_per_action) +
+             (failed.empty() ? std::string() : ": " + failed);
+    }
+    if (all_retired) return std::make_pair(c->node->literal(), "every way was tried: " + why);
+  }
+  return std::nullopt;
+}
+
+std::size_t PabtPlanner::resolve_cycle(const std::vector<std::string>& actions) {
+  Stopwatch sw;
+  std::set<std::string> wanted;
+  for (const std::string& a : actions)
+    wanted.insert(without_samples(a));
+  std::vector<bt::PpaFallback*> involved;
+  for (auto& [id, effects] : effects_) {
+    auto* ppa = dynamic_cast<bt::PpaFallback*>(tree_.find(id));
+    if (ppa == nullptr || !tree_.is_attached(*ppa)) continue;
+    if (std::any_of(effects.begin(), effects.end(), [&](const ActionEffects& e) {
+          return wanted.count(without_samples(e.action)) != 0;
+        }))
+      involved.push_back(ppa);
+  }
+  // First: protect what the cycle undoes, by the priority increase against what conflicts now.
+  std::size_t changes = 0;
+  for (bt::PpaFallback* ppa : involved) {
+    const std::vector<ActionEffects> effects = effects_[ppa->id()];
+    if (!find_conflict(*ppa, effects, literals_)) continue;
+    ++stats_.conflicts;
+    std::vector<PriorityMove> moves;
+    increase_priority(
+        tree_, *ppa, effects, literals_, safety_count_, limits_.max_priority_moves, moves,
+        [this](const Literal& served) -> bt::ControlNode& { return make_guard(served); });
+    stats_.priority_moves += moves.size();
+    changes += moves.size();
+  }
+  // Else: a condition of those subtrees that fails now may need what its achievers, computed
+  // from the world as it was, do not do (a second blocker on the route, seen only once the
+  // first is lifted): its achievers from the world now become further alternatives.
+  for (std::size_t i = 0; changes == 0 && i < involved.size(); ++i) {
+    bt::PpaFallback& ppa = *involved[i];
+    const auto* condition = dynamic_cast<const LiteralCondition*>(ppa.condition());
+    if (condition == nullptr) continue;
+    const Literal lit = condition->literal();
+    if (domain_.bind(lit)()) continue;
+    if (stats_.expansions >= limits_.max_expansions || tree_nodes_ >= limits_.max_tree_nodes) break;
+    int& refreshes = refreshes_[lit];
+    if (refreshes >= limits_.max_retries_per_action) continue;
+    std::set<std::string> present;
+    for (const bt::Node* alternative : ppa.children())
+      present.insert(std::string(alternative->name()));
+    std::string why_not;
+    std::vector<ActionInstance> fresh = domain_.achievers(lit, why_not);
+    std::erase_if(fresh, [&](const ActionInstance& x) { return present.count(x.name) != 0; });
+    if (fresh.empty()) continue;
+    ++refreshes;
+    ExpansionReport report;
+    report.condition = lit;
+    report.condition_node = condition->id();
+    report.depth = ppa_depth(*condition);
+    report.refreshed = true;
+    add_alternatives(ppa, std::move(fresh), report, sw);
+    ++stats_.expansions;
+    changes += report.alternatives.size();
+  }
+  stats_.cpu_seconds += sw.cpu_seconds();
+  recorder_->clear();
+  return changes;
 }
 
 }  // namespace pabt::planner

@@ -17,6 +17,7 @@ pabt_add_unit_tests(pabt_executive_tests LAYER executive
     executive_run_test.cpp
     run_watchdog_test.cpp
     expectations_test.cpp
+    progress_monitor_test.cpp
     replan_executive_test.cpp
   LIBS pabt_executive)
 
