@@ -17,6 +17,7 @@ add_library(pabt_scenario
   scenario.cpp
   scenario_error.cpp
   scenario_loader.cpp
+  scene_check.cpp
   scene_readers.cpp
   yaml_document.cpp
   yaml_reader.cpp
@@ -76,6 +77,7 @@ target_compile_features(pabt_generate PUBLIC cxx_std_20)
 add_executable(pabt
   cli/batch_command.cpp
   cli/cli_support.cpp
+  cli/flag_checks.cpp
   cli/generate_command.cpp
   cli/main.cpp
   cli/run_command.cpp
@@ -86,4 +88,5 @@ add_executable(pabt
 )
 target_link_libraries(pabt PRIVATE pabt_executive pabt_batch pabt_generate CLI11::CLI11 pabt_options)
 # `pabt generate` names this tree's robot URDF by default.
-target_compile_definitions(pabt PRIVATE PABT_SOURCE_DIR="${PABT_SOURCE_ROOT}")
+target_compile_definitions(pabt PRIVATE PABT_SOURCE_DIR="${PABT_SOURCE_ROOT}"
+                                        PABT_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "bt/dot_export.hpp"
 
@@ -41,6 +42,7 @@ std::filesystem::path DotSnapshots::write(const bt::Tree& tree, const std::strin
   std::ofstream out(path);
   bt::write_dot(tree, out, {.graph_name = label, .title = title, .show_ids = true});
   out.close();
+  if (!out) throw std::runtime_error(path.string() + ": cannot write the DOT snapshot");
   if (svg_) render_svg(path);
   return path;
 }

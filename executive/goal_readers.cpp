@@ -1,5 +1,6 @@
 #include "executive/literal_reader.hpp"
 #include "executive/section_readers.hpp"
+#include "executive/value_ranges.hpp"
 
 namespace pabt::executive {
 
@@ -42,19 +43,22 @@ void read_limits(LoadContext& ctx, const Item& item, Limits& limits) {
   const Mapping m = yaml.mapping(item, "in limits",
                                  {"max_sim_time", "tick_hz", "max_expansions", "max_depth",
                                   "max_tree_nodes", "max_retries_per_action"});
-  if (const auto v = m.get("max_sim_time")) limits.max_sim_time = yaml.number(*v, Bound::Positive);
-  if (const auto v = m.get("tick_hz")) limits.tick_hz = yaml.number(*v, Bound::Positive);
+  if (const auto v = m.get("max_sim_time")) {
+    limits.max_sim_time = yaml.number(*v, Range{0.0, kMaxSimTimeLimit, true});
+  }
+  if (const auto v = m.get("tick_hz"))
+    limits.tick_hz = yaml.number(*v, Range{0.0, kMaxTickHz, true});
   if (const auto v = m.get("max_expansions")) {
-    limits.max_expansions = static_cast<std::size_t>(yaml.integer(*v, 0));
+    limits.max_expansions = static_cast<std::size_t>(yaml.integer(*v, 0, kMaxExpansionsLimit));
   }
   if (const auto v = m.get("max_depth")) {
-    limits.max_depth = static_cast<std::size_t>(yaml.integer(*v, 1));
+    limits.max_depth = static_cast<std::size_t>(yaml.integer(*v, 1, kMaxDepthLimit));
   }
   if (const auto v = m.get("max_tree_nodes")) {
-    limits.max_tree_nodes = static_cast<std::size_t>(yaml.integer(*v, 1));
+    limits.max_tree_nodes = static_cast<std::size_t>(yaml.integer(*v, 1, kMaxTreeNodesLimit));
   }
   if (const auto v = m.get("max_retries_per_action")) {
-    limits.max_retries_per_action = yaml.small_integer(*v, 0);
+    limits.max_retries_per_action = static_cast<int>(yaml.integer(*v, 0, kMaxRetriesLimit));
   }
 }
 

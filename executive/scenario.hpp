@@ -112,6 +112,9 @@ struct Scenario {
   /// was given, the URDF is first parsed when the world is built, and a URDF it rejects (or an
   /// arm name it lacks) is then reported here, like every other scenario error.
   SourceMark robot_mark;
+  /// Where the robot's `start:` ("start") and each `arm_start:` entry ("arm_start.ARM") are
+  /// written, for the scene checks run after loading (check_scene).
+  std::vector<std::pair<std::string, SourceMark>> robot_marks;
 };
 
 /// Leaves out the scenario's disturbances — every event and fault — and keeps all else as the

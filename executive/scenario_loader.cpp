@@ -72,7 +72,8 @@ Scenario load(const std::filesystem::path& file, const LoadOptions& options) {
   if (const auto v = top.get("name")) s.name = yaml.text(*v);
   if (const auto v = top.get("description")) s.description = yaml.text(*v);
 
-  s.world.robot = read_robot(ctx, top.require("robot"), s.world.base_dir, s.robot_mark);
+  s.world.robot =
+      read_robot(ctx, top.require("robot"), s.world.base_dir, s.robot_mark, s.robot_marks);
   s.world.physics = read_physics(ctx, top.get("physics"), top.get("floor"));
   if (const auto v = top.get("battery")) {
     s.world.battery = read_battery(ctx, *v, s.limits.battery_low);
@@ -89,6 +90,7 @@ Scenario load(const std::filesystem::path& file, const LoadOptions& options) {
   s.goals = read_goals(ctx, top.require("goals"));
   if (const auto v = top.get("safety")) s.safety = read_safety(ctx, *v);
   if (const auto v = top.get("limits")) read_limits(ctx, *v, s.limits);
+  check_steps_per_tick(ctx, s, top.get("physics"), top.get("limits"));
   if (const auto v = top.get("expect")) s.expect = read_expect(ctx, *v);
 
   // Names may be used before (or without) the section that defines them: check them last.

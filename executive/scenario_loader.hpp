@@ -40,6 +40,8 @@ struct LoadOptions {
   /// Names the robot's arms, given the resolved URDF path (the world's URDF loader); throws
   /// std::runtime_error with a message for a bad URDF. Unset: arm names are not checked.
   std::function<std::vector<std::string>(const std::filesystem::path&)> arm_names;
+  /// The action templates a fault's `action_fails` may name; empty: not checked.
+  std::vector<std::string> action_templates;
 };
 
 /// Reads and validates a scenario file (docs/scenario-format.md). Throws ScenarioError for

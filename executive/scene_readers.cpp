@@ -1,7 +1,9 @@
+#include <cmath>
 #include <exception>
 #include <system_error>
 
 #include "executive/section_readers.hpp"
+#include "executive/value_ranges.hpp"
 #include "executive/yaml_scalars.hpp"
 #include "world/pose.hpp"
 
@@ -14,7 +16,8 @@ constexpr const char* kAxes[] = {"x", "y", "z"};
 }  // namespace
 
 world::RobotSpec read_robot(LoadContext& ctx, const Item& item,
-                            const std::filesystem::path& base_dir, SourceMark& urdf_mark) {
+                            const std::filesystem::path& base_dir, SourceMark& urdf_mark,
+                            std::vector<std::pair<std::string, SourceMark>>& robot_marks) {
   const YamlReader& yaml = ctx.yaml;
   const Mapping m = yaml.mapping(item, "in robot", {"urdf", "start", "arm_start", "holding"});
   world::RobotSpec robot;
@@ -44,6 +47,7 @@ world::RobotSpec read_robot(LoadContext& ctx, const Item& item,
   }
 
   if (const auto start = m.get("start")) {
+    robot_marks.emplace_back("robot.start", start->mark);
     const Mapping s = yaml.mapping(*start, "in robot.start", {"x", "y", "theta"});
     if (const auto v = s.get("x")) robot.start.x = yaml.number(*v);
     if (const auto v = s.get("y")) robot.start.y = yaml.number(*v);
@@ -54,6 +58,7 @@ world::RobotSpec read_robot(LoadContext& ctx, const Item& item,
     for (const auto& [arm, joints] : yaml.entries(*arm_start, "in robot.arm_start")) {
       const std::string name = arm.node.Scalar();
       ctx.check_later(NameType::Arm, name, arm.mark, "arm_start");
+      robot_marks.emplace_back("arm_start." + name, joints.mark);
       std::vector<double> positions = yaml.numbers(joints);
       if (positions.empty()) yaml.fail(joints, "expected a list of joint positions, got none");
       robot.arm_start.emplace_back(name, std::move(positions));
@@ -74,7 +79,8 @@ world::PhysicsSpec read_physics(LoadContext& ctx, const std::optional<Item>& phy
   world::PhysicsSpec spec;
   if (physics) {
     const Mapping m = yaml.mapping(*physics, "in physics", {"step_hz", "gravity"});
-    if (const auto v = m.get("step_hz")) spec.step_hz = yaml.number(*v, Bound::Positive);
+    if (const auto v = m.get("step_hz"))
+      spec.step_hz = yaml.number(*v, Range{0.0, kMaxStepHz, true});
     if (const auto v = m.get("gravity")) spec.gravity = yaml.vec3(*v);
   }
   if (floor) {
@@ -180,6 +186,33 @@ std::vector<world::RegionSpec> read_regions(LoadContext& ctx, const Item& item) 
     out.push_back(std::move(r));
   }
   return out;
+}
+
+}  // namespace pabt::executive
+
+namespace pabt::executive {
+
+void check_steps_per_tick(LoadContext& ctx, const Scenario& s, const std::optional<Item>& physics,
+                          const std::optional<Item>& limits) {
+  // As the run computes it (Simulation::step_for): whole physics steps per control tick.
+  const double steps = std::round(s.world.physics.step_hz / s.limits.tick_hz);
+  if (steps >= 1.0 && steps <= kMaxStepsPerTick) return;
+  const YamlReader& yaml = ctx.yaml;
+  std::optional<Item> at;
+  if (limits && limits->node.IsMap() && limits->node["tick_hz"]) {
+    at = Item{limits->node["tick_hz"], "limits.tick_hz",
+              yaml.document().mark(limits->node["tick_hz"])};
+  } else if (physics && physics->node.IsMap() && physics->node["step_hz"]) {
+    at = Item{physics->node["step_hz"], "physics.step_hz",
+              yaml.document().mark(physics->node["step_hz"])};
+  }
+  const std::string message = "physics.step_hz " + format_number(s.world.physics.step_hz) +
+                              " / limits.tick_hz " + format_number(s.limits.tick_hz) + " gives " +
+                              format_number(steps) + " physics steps per tick; it must give 1 to " +
+                              format_number(kMaxStepsPerTick) +
+                              (steps < 1.0 ? " (with none, simulated time never advances)" : "");
+  if (at) fail(at->mark, message);
+  fail(yaml.document().mark(yaml.document().root()), message);
 }
 
 }  // namespace pabt::executive

@@ -21,7 +21,8 @@ using ObjectTags = std::vector<std::pair<std::string, std::vector<std::string>>>
 /// `robot:`. Resolves the URDF against `base_dir`, checks that it exists and, through
 /// `LoadOptions::arm_names`, learns the arms. `urdf_mark` receives the place of `urdf:`.
 world::RobotSpec read_robot(LoadContext& ctx, const Item& item,
-                            const std::filesystem::path& base_dir, SourceMark& urdf_mark);
+                            const std::filesystem::path& base_dir, SourceMark& urdf_mark,
+                            std::vector<std::pair<std::string, SourceMark>>& robot_marks);
 /// `physics:` and `floor:` (either may be absent).
 world::PhysicsSpec read_physics(LoadContext& ctx, const std::optional<Item>& physics,
                                 const std::optional<Item>& floor);
@@ -52,6 +53,10 @@ std::vector<GoalSpec> read_goals(LoadContext& ctx, const Item& item);
 std::vector<SafetySpec> read_safety(LoadContext& ctx, const Item& item);
 /// `limits:` into `limits` (whose `battery_low` it leaves alone).
 void read_limits(LoadContext& ctx, const Item& item, Limits& limits);
+/// Refuses rates whose physics steps per control tick are not 1..kMaxStepsPerTick, at
+/// `limits.tick_hz` (or `physics.step_hz` when only that is given).
+void check_steps_per_tick(LoadContext& ctx, const Scenario& s, const std::optional<Item>& physics,
+                          const std::optional<Item>& limits);
 
 // expect_reader.cpp
 Expectations read_expect(LoadContext& ctx, const Item& item);

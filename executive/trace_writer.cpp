@@ -32,6 +32,7 @@ TraceWriter::TraceWriter(const std::filesystem::path& path) {
   if (path.empty()) return;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   out_ = std::make_unique<std::ofstream>(path);
+  path_ = path;
   if (!*out_) throw std::runtime_error(path.string() + ": cannot write the trace");
 }
 
@@ -158,7 +159,7 @@ void TraceWriter::end(double t, Outcome outcome, std::uint64_t ticks, std::size_
   j["ticks"] = ticks;
   j["expansions"] = expansions;
   line(j.dump());
-  out_->flush();
+  if (!out_->flush()) throw std::runtime_error(path_.string() + ": cannot write the trace");
 }
 
 }  // namespace pabt::executive

@@ -52,6 +52,7 @@ class TraceWriter {
  private:
   void line(const std::string& json);
   std::unique_ptr<std::ofstream> out_;
+  std::filesystem::path path_;  ///< for the error when a write fails (a full disk)
 };
 
 }  // namespace pabt::executive

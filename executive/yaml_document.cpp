@@ -8,6 +8,7 @@
 #include <yaml-cpp/depthguard.h>
 
 #include "executive/scenario_loader.hpp"
+#include "executive/value_ranges.hpp"
 
 namespace pabt::executive {
 
@@ -23,11 +24,21 @@ YamlDocument YamlDocument::load(const std::filesystem::path& file) {
   std::error_code ec;
   // A folder opens as a stream on Linux and then reads as empty: reject it by kind first.
   if (!std::filesystem::is_regular_file(file, ec)) fail(whole_file, "cannot open scenario file");
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  if (!ec && bytes > kMaxScenarioBytes) {
+    fail(whole_file, "the file has " + std::to_string(bytes) +
+                         " bytes; a scenario file has at most " +
+                         std::to_string(kMaxScenarioBytes));
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) fail(whole_file, "cannot open scenario file");
   std::stringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) fail(whole_file, "cannot read scenario file");
+  if (buffer.str().size() > kMaxScenarioBytes) {
+    fail(whole_file, "the file has more than " + std::to_string(kMaxScenarioBytes) +
+                         " bytes, the most a scenario file may have");
+  }
   YamlDocument doc(file, buffer.str(), YAML::Node());
 
   std::vector<YAML::Node> documents;

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <optional>
 
 #include "executive/message_text.hpp"
 #include "executive/scenario_loader.hpp"
+#include "executive/value_ranges.hpp"
 #include "executive/yaml_scalars.hpp"
 
 namespace pabt::executive {
@@ -184,6 +186,10 @@ Item YamlReader::element(const Item& list, const YAML::Node& node, std::size_t i
 std::vector<Item> YamlReader::sequence(const Item& item) const {
   if (item.node.IsNull()) return {};
   if (!item.node.IsSequence()) wrong_type(item, "a list");
+  if (item.node.size() > kMaxListLength) {
+    fail(item, "a list of " + std::to_string(item.node.size()) + " items; at most " +
+                   std::to_string(kMaxListLength) + " are supported");
+  }
   std::vector<Item> out;
   std::size_t i = 0;
   for (const YAML::Node& node : item.node)
@@ -192,6 +198,9 @@ std::vector<Item> YamlReader::sequence(const Item& item) const {
 }
 
 double YamlReader::check_bound(const Item& item, double value, Bound bound) const {
+  if (!(std::abs(value) <= kMaxMagnitude))
+    fail(item, "must be at most " + format_number(kMaxMagnitude) + " in magnitude, got " +
+                   format_number(value));
   if (!within(value, bound))
     fail(item, std::string(bound_text(bound)) + ", got " + format_number(value));
   return value;
@@ -200,7 +209,8 @@ double YamlReader::check_bound(const Item& item, double value, Bound bound) cons
 double YamlReader::number(const Item& item, Bound bound) const {
   if (const RandomRanges::Uniform* u = ranges_.uniform(item.node)) {
     // The whole range must be valid, not only this seed's draw.
-    if (!within(u->lo, bound) || !within(u->hi, bound)) {
+    if (!within(u->lo, bound) || !within(u->hi, bound) || !(std::abs(u->lo) <= kMaxMagnitude) ||
+        !(std::abs(u->hi) <= kMaxMagnitude)) {
       fail(item, std::string(bound_text(bound)) + ", got the range [" + format_number(u->lo) +
                      ", " + format_number(u->hi) + "]");
     }
@@ -215,6 +225,23 @@ double YamlReader::number(const Item& item, Bound bound) const {
     if (!v) wrong_type(it, "a number");
     return check_bound(it, *v, bound);
   });
+}
+
+double YamlReader::number(const Item& item, Range range) const {
+  const auto inside = [&](double v) {
+    return (range.lo_open ? v > range.lo : v >= range.lo) && v <= range.hi;
+  };
+  const std::string must = std::string("must be in ") + (range.lo_open ? "(" : "[") +
+                           format_number(range.lo) + ", " + format_number(range.hi) + "], got ";
+  // The whole random range must be inside, not only this seed's draw.
+  if (const RandomRanges::Uniform* u = ranges_.uniform(item.node)) {
+    if (!inside(u->lo) || !inside(u->hi)) {
+      fail(item, must + "the range [" + format_number(u->lo) + ", " + format_number(u->hi) + "]");
+    }
+  }
+  const double v = number(item);
+  if (!inside(v)) fail(item, must + format_number(v));
+  return v;
 }
 
 std::int64_t YamlReader::integer(const Item& item, std::int64_t min, std::int64_t max) const {

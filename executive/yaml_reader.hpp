@@ -37,6 +37,13 @@ enum class Bound {
   UnitInterval  ///< in [0, 1]
 };
 
+/// An interval of numbers, for keys with a documented range (value_ranges.hpp).
+struct Range {
+  double lo = 0.0;
+  double hi = 0.0;
+  bool lo_open = false;  ///< (lo, hi] rather than [lo, hi]
+};
+
 /// A mapping whose keys were checked: all names, none repeated, all among the allowed ones.
 class Mapping {
  public:
@@ -79,10 +86,14 @@ class YamlReader {
   /// `item` as a mapping whose keys are names chosen by the file (arm names): (key, value)
   /// pairs in file order, keys checked to be names and not repeated.
   std::vector<std::pair<Item, Item>> entries(const Item& item, const std::string& context) const;
-  /// `item` as a list; an empty value is an empty list. Elements are labelled `label[i]`.
+  /// `item` as a list of at most kMaxListLength items; an empty value is an empty list.
+  /// Elements are labelled `label[i]`.
   std::vector<Item> sequence(const Item& item) const;
 
+  /// A finite number, at most kMaxMagnitude in magnitude, within `bound`.
   double number(const Item& item, Bound bound = Bound::Any) const;
+  /// A number in `range`: "must be in (0, 1000], got 5000".
+  double number(const Item& item, Range range) const;
   /// An integer in [min, max].
   std::int64_t integer(const Item& item, std::int64_t min,
                        std::int64_t max = std::numeric_limits<std::int64_t>::max()) const;

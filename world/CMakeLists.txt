@@ -13,10 +13,12 @@ add_library(pabt_world
   mover_path.cpp
   physics_world.cpp
   robot_model.cpp
+  scene_geometry_check.cpp
   scene_validation.cpp
   simulation.cpp
   simulation_control.cpp
   simulation_events.cpp
+  urdf_text.cpp
 )
 target_include_directories(pabt_world PUBLIC ${PABT_SOURCE_ROOT})
 target_link_libraries(pabt_world

@@ -1,13 +1,16 @@
 #include "world/robot_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "world/urdf_text.hpp"
 #include "world/world_error.hpp"
 
 namespace pabt::world {
@@ -15,6 +18,36 @@ namespace {
 
 constexpr std::string_view kGripperSuffix = "_gripper";
 constexpr int kMinArmJoints = 3;
+
+bool finite(double v) {
+  return std::isfinite(v);
+}
+
+bool finite(const urdf::Pose& p) {
+  return finite(p.position.x) && finite(p.position.y) && finite(p.position.z) &&
+         finite(p.rotation.x) && finite(p.rotation.y) && finite(p.rotation.z) &&
+         finite(p.rotation.w);
+}
+
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// urdfdom's errors name the element at fault in brackets ("... for Link [hand]"): the first
+// bracketed name that is a link or joint of the file gives the line.
+std::size_t line_in_errors(const UrdfText& text, const std::string& errors) {
+  for (std::size_t open = errors.find('['); open != std::string::npos;
+       open = errors.find('[', open + 1)) {
+    const std::size_t close = errors.find(']', open);
+    if (close == std::string::npos) break;
+    const std::string name = errors.substr(open + 1, close - open - 1);
+    for (const char* kind : {"link", "joint"})
+      if (const std::size_t line = text.line_of(kind, name)) return line;
+  }
+  return 0;
+}
 
 // urdfdom reports why a file does not parse only through console_bridge; collect the errors
 // so that the exception can say it (instead of a bare "parse failed" and a line on stderr).
@@ -69,8 +102,9 @@ std::string tcp_link_name(std::string_view arm) {
 /// Turns a parsed urdfdom model into a `RobotModel`, checking the conventions as it goes.
 class RobotModelBuilder {
  public:
-  RobotModelBuilder(const urdf::ModelInterface& urdf, std::filesystem::path file)
-      : urdf_(urdf), file_(std::move(file)) {}
+  RobotModelBuilder(const urdf::ModelInterface& urdf, std::filesystem::path file,
+                    const UrdfText& text)
+      : urdf_(urdf), file_(std::move(file)), text_(text) {}
 
   RobotModel build() {
     out_.name_ = urdf_.getName();
@@ -86,19 +120,72 @@ class RobotModelBuilder {
   [[noreturn]] void fail(const std::string& what) const {
     throw WorldError(file_.string() + ": " + what);
   }
-
-  void add_links_depth_first() {
-    const urdf::LinkConstSharedPtr root = urdf_.getRoot();
-    if (!root) fail("the model has no root link");
-    add_link(*root, -1);
+  // FILE:LINE: what, at the element `kind` named `name` (or at its `attribute`).
+  [[noreturn]] void fail_at(std::string_view kind, const std::string& name, const std::string& what,
+                            std::string_view attribute = {}) const {
+    const std::size_t line =
+        attribute.empty() ? text_.line_of(kind, name) : text_.line_of(kind, name, attribute);
+    if (line == 0) fail(what);
+    throw WorldError(file_.string() + ":" + std::to_string(line) + ": " + what);
   }
 
-  void add_link(const urdf::Link& l, int parent) {
+  // Depth first, parents before children, children in file order; with an explicit stack, as
+  // a chain is as deep as the file is long.
+  void add_links_depth_first() {
+    if (urdf_.links_.size() > kMaxRobotLinks)
+      fail("the robot has " + std::to_string(urdf_.links_.size()) + " links; at most " +
+           std::to_string(kMaxRobotLinks) + " are supported");
+    for (const auto& [name, joint] : urdf_.joints_)
+      if (joint->parent_link_name == joint->child_link_name)
+        fail_at("joint", name,
+                "joint '" + name + "': its child is its parent ('" + joint->child_link_name + "')");
+    const urdf::LinkConstSharedPtr root = urdf_.getRoot();
+    if (!root) fail("the model has no root link");
+    std::set<const urdf::Link*> seen;
+    std::vector<std::pair<const urdf::Link*, int>> stack{{root.get(), -1}};
+    while (!stack.empty()) {
+      const auto [l, parent] = stack.back();
+      stack.pop_back();
+      if (!seen.insert(l).second)
+        fail_at("link", l->name, "link '" + l->name + "' is reached twice: the joints form a loop");
+      const int index = add_link(*l, parent);
+      for (auto c = l->child_links.rbegin(); c != l->child_links.rend(); ++c)
+        stack.emplace_back(c->get(), index);
+    }
+  }
+
+  void check_inertial(const urdf::Link& l) const {
+    const urdf::Inertial& in = *l.inertial;
+    if (!finite(in.mass) || in.mass < 0.0)
+      fail_at("link", l.name,
+              "link '" + l.name + "': mass " + number_text(in.mass) +
+                  " must be a finite number, not negative",
+              "value");
+    for (const auto& [label, v] :
+         {std::pair{"ixx", in.ixx}, std::pair{"iyy", in.iyy}, std::pair{"izz", in.izz}})
+      if (!finite(v) || v < 0.0)
+        fail_at("link", l.name,
+                "link '" + l.name + "': inertia " + label + " " + number_text(v) +
+                    " must be a finite number, not negative",
+                label);
+    for (const auto& [label, v] :
+         {std::pair{"ixy", in.ixy}, std::pair{"ixz", in.ixz}, std::pair{"iyz", in.iyz}})
+      if (!finite(v))
+        fail_at("link", l.name,
+                "link '" + l.name + "': inertia " + label + " must be a finite number", label);
+    if (!finite(in.origin))
+      fail_at("link", l.name, "link '" + l.name + "': the inertial origin must be finite");
+  }
+
+  int add_link(const urdf::Link& l, int parent) {
+    if (l.inertial) check_inertial(l);
     LinkModel link;
     link.name = l.name;
     link.parent = parent;
     if (const auto& j = l.parent_joint) {
       link.joint = j->name;
+      if (!finite(j->parent_to_joint_origin_transform))
+        fail_at("joint", j->name, "joint '" + j->name + "': the origin must be finite", "xyz");
       link.joint_origin = to_isometry(j->parent_to_joint_origin_transform);
       switch (j->type) {
         case urdf::Joint::FIXED:
@@ -107,6 +194,8 @@ class RobotModelBuilder {
         case urdf::Joint::REVOLUTE: {
           link.joint_type = JointType::Revolute;
           Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+          if (!axis.allFinite())
+            fail_at("joint", j->name, "joint '" + j->name + "': the axis must be finite", "xyz");
           if (axis.norm() < 1e-9) fail("joint '" + j->name + "': the axis is zero");
           link.axis = axis.normalized();
           break;
@@ -115,24 +204,43 @@ class RobotModelBuilder {
           fail("joint '" + j->name + "': only revolute and fixed joints are supported");
       }
     }
-    for (const auto& c : l.collision_array)
+    for (const auto& c : l.collision_array) {
+      if (!finite(c->origin))
+        fail_at("link", l.name, "link '" + l.name + "': a collision origin must be finite", "xyz");
       link.collisions.push_back({shape_of(l.name, *c->geometry), to_isometry(c->origin)});
+    }
     const int index = static_cast<int>(out_.links_.size());
     out_.links_.push_back(std::move(link));
-    for (const auto& child : l.child_links)
-      add_link(*child, index);
+    return index;
+  }
+
+  // Collision sizes are metres, finite and positive: FCL and Bullet take a zero, negative or
+  // NaN size without complaint and then answer every query wrong.
+  void check_size(const std::string& link, std::string_view attribute, double v) const {
+    if (!finite(v) || v <= 0.0)
+      fail_at("link", link,
+              "link '" + link + "': collision " + std::string(attribute) + " " + number_text(v) +
+                  " must be a positive number (metres)",
+              attribute);
   }
 
   Shape shape_of(const std::string& link, const urdf::Geometry& g) const {
     switch (g.type) {
       case urdf::Geometry::BOX: {
         const auto& b = static_cast<const urdf::Box&>(g);
+        for (const double v : {b.dim.x, b.dim.y, b.dim.z})
+          check_size(link, "size", v);
         return Shape::box(b.dim.x, b.dim.y, b.dim.z);
       }
-      case urdf::Geometry::SPHERE:
-        return Shape::sphere(static_cast<const urdf::Sphere&>(g).radius);
+      case urdf::Geometry::SPHERE: {
+        const double radius = static_cast<const urdf::Sphere&>(g).radius;
+        check_size(link, "radius", radius);
+        return Shape::sphere(radius);
+      }
       case urdf::Geometry::CYLINDER: {
         const auto& c = static_cast<const urdf::Cylinder&>(g);
+        check_size(link, "radius", c.radius);
+        check_size(link, "length", c.length);
         return Shape::cylinder(c.radius, c.length);
       }
       case urdf::Geometry::MESH:
@@ -187,6 +295,9 @@ class RobotModelBuilder {
       if (!j->limits) fail("joint '" + j->name + "': a revolute joint needs <limit>");
       jm.lower = j->limits->lower;
       jm.upper = j->limits->upper;
+      if (!finite(jm.lower) || !finite(jm.upper) || !finite(j->limits->velocity))
+        fail_at("joint", j->name, "joint '" + j->name + "': the limits must be finite numbers",
+                "lower");
       if (jm.lower > jm.upper) fail("joint '" + j->name + "': lower limit above upper limit");
       jm.max_velocity = j->limits->velocity > 0.0 ? j->limits->velocity : 1.0;
       arm.joints.push_back(std::move(jm));
@@ -281,20 +392,30 @@ class RobotModelBuilder {
 
   const urdf::ModelInterface& urdf_;
   std::filesystem::path file_;
+  const UrdfText& text_;
   RobotModel out_;
 };
 
 RobotModel RobotModel::load(const std::filesystem::path& urdf) {
   std::ifstream in(urdf);
   if (!in) throw WorldError(urdf.string() + ": cannot read the file");
-  std::stringstream text;
-  text << in.rdbuf();
+  std::stringstream read;
+  read << in.rdbuf();
+  const UrdfText text(std::move(read).str());
+  if (const std::size_t line = text.line_deeper_than(kMaxUrdfDepth))
+    throw WorldError(urdf.string() + ":" + std::to_string(line) + ": elements nest deeper than " +
+                     std::to_string(kMaxUrdfDepth) + " levels (a URDF needs five)");
   std::string errors;
-  const urdf::ModelInterfaceSharedPtr model = parse(text.str(), errors);
-  if (!model)
-    throw WorldError(urdf.string() + ": does not parse as URDF" +
-                     (errors.empty() ? std::string() : ": " + errors));
-  return RobotModelBuilder(*model, urdf).build();
+  const urdf::ModelInterfaceSharedPtr model = parse(text.text(), errors);
+  // urdfdom returns a model even when it logged errors: it drops a collision whose geometry
+  // does not parse (a NaN size) and goes on, so the error surfaced later as "a gripper needs
+  // collision geometry". Any error it reports refuses the file.
+  if (!model || !errors.empty()) {
+    const std::size_t line = line_in_errors(text, errors);
+    throw WorldError(urdf.string() + (line == 0 ? "" : ":" + std::to_string(line)) +
+                     ": does not parse as URDF" + (errors.empty() ? std::string() : ": " + errors));
+  }
+  return RobotModelBuilder(*model, urdf, text).build();
 }
 
 std::optional<std::size_t> RobotModel::find_link(std::string_view name) const {

@@ -99,12 +99,20 @@ struct ArmFk {
 /// Joint positions of every arm, indexed like `RobotModel::arms()`.
 using ArmJoints = std::vector<std::vector<double>>;
 
+/// More links than this are refused: a mobile manipulator has tens; the bound keeps a
+/// generated or corrupt file from costing minutes of collision setup.
+inline constexpr std::size_t kMaxRobotLinks = 1000;
+
 /// The kinematic model of a mobile manipulator, read from URDF by `load`.
 class RobotModel {
  public:
   /// Reads and checks a URDF file. Throws `WorldError` naming the file and the part at fault
   /// when the file does not parse, a link or joint it names is missing, geometry is a mesh,
-  /// a joint type is not supported, or an arm has fewer than 3 revolute joints.
+  /// a joint type is not supported, or an arm has fewer than 3 revolute joints; and, with the
+  /// line of the element (`FILE:LINE: ...`), when the elements nest deeper than
+  /// `kMaxUrdfDepth`, the robot has more than `kMaxRobotLinks` links, a joint's child is its
+  /// parent or the joints form a loop, or a size, mass, inertia, origin, axis or limit is not
+  /// a finite number in its range.
   static RobotModel load(const std::filesystem::path& urdf);
 
   const std::string& name() const { return name_; }

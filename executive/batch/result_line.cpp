@@ -1,5 +1,6 @@
 #include "executive/batch/result_line.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -211,6 +212,24 @@ std::string to_json_line(const ResultLine& l) {
   return j.dump();
 }
 
+namespace {
+
+// The outcomes a run can end with (executive::to_string(Outcome)), and "error" for a run that
+// gave no report. Anything else is a line from another program or a corrupt file, which
+// summarize must not count.
+void check_outcome(const std::string& key, const std::string& outcome, bool may_be_empty) {
+  static const std::vector<std::string> kKnown = {"goal_reached", "unachievable", "time_limit",
+                                                  "livelock", "error"};
+  if (may_be_empty && outcome.empty()) return;
+  if (std::find(kKnown.begin(), kKnown.end(), outcome) != kKnown.end()) return;
+  std::string known;
+  for (const std::string& k : kKnown)
+    known += (known.empty() ? "" : ", ") + k;
+  throw std::runtime_error("unknown " + key + " '" + outcome + "' (one of " + known + ")");
+}
+
+}  // namespace
+
 ResultLine parse_result_line(const std::string& text) {
   const Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object()) throw std::runtime_error("not a JSON object");
@@ -227,6 +246,8 @@ ResultLine parse_result_line(const std::string& text) {
     l.undisturbed = field<bool>(j, "undisturbed");  // absent (false) in older batches' lines
     l.outcome = field<std::string>(j, "outcome");
     l.expected_outcome = field<std::string>(j, "expected_outcome");
+    check_outcome("outcome", l.outcome, false);
+    check_outcome("expected_outcome", l.expected_outcome, true);
     l.success = field<bool>(j, "success");
     l.error = field<std::string>(j, "error");
     l.has_report = l.outcome != "error";

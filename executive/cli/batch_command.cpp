@@ -7,12 +7,19 @@
 #include "executive/batch/child_process.hpp"
 #include "executive/batch/progress_display.hpp"
 #include "executive/cli/commands.hpp"
+#include "executive/cli/flag_checks.hpp"
+#include "executive/value_ranges.hpp"
+#include "executive/yaml_scalars.hpp"
 
 namespace pabt::cli {
 
 namespace {
 
-constexpr int kExitInterrupted = 130;  // as a shell reports a program ended by Ctrl-C
+constexpr int kExitInterrupted = 130;            // as a shell reports a program ended by Ctrl-C
+constexpr std::int64_t kMaxParallelRuns = 1024;  // --jobs
+// Runs (files x seeds x executives) in one batch: a million lines of results, ~1 GB; the job
+// list of a billion would not fit in memory.
+constexpr std::uint64_t kMaxBatchRuns = 1'000'000;
 
 struct BatchArgs {
   std::vector<std::string> files;
@@ -58,10 +65,19 @@ int run_batch_command(const BatchArgs& a) {
     return kExitBadInput;
   }
   const auto seeds = batch::parse_seed_range(a.seeds);
+  const auto executives = batch::executives_for(a.executive);
+  // The job list is built whole before sharding: bound it before it is built.
+  const std::uint64_t per_file = executives.size();
+  if (seeds.count() == 0 || seeds.count() > kMaxBatchRuns / per_file / files.size()) {
+    std::cerr << "pabt batch: --seeds " << a.seeds << ": " << files.size() << " file(s) x "
+              << (seeds.count() == 0 ? std::string("2^64") : std::to_string(seeds.count()))
+              << " seeds x " << per_file << " executive(s) is more than " << kMaxBatchRuns
+              << " runs, the most one batch takes (split the range over several batches)\n";
+    return kExitBadInput;
+  }
   const auto shard = batch::parse_shard(a.shard);
-  const auto jobs = batch::shard_jobs(
-      batch::make_jobs(files, seeds, batch::executives_for(a.executive), a.without_disturbances),
-      shard);
+  const auto jobs =
+      batch::shard_jobs(batch::make_jobs(files, seeds, executives, a.without_disturbances), shard);
 
   std::ofstream file;
   std::ostream* out = &std::cout;
@@ -76,14 +92,16 @@ int run_batch_command(const BatchArgs& a) {
   options.parallel = a.jobs;
   options.timeout_seconds = a.timeout;
   if (a.max_sim_time) {
-    options.extra_run_args = {"--max-sim-time", std::to_string(*a.max_sim_time)};
+    options.extra_run_args = {"--max-sim-time", executive::format_number(*a.max_sim_time)};
   }
   batch::ProgressDisplay progress(stderr, batch::ProgressDisplay::mode_for(stderr, a.quiet));
   batch::BatchCallbacks callbacks;
   callbacks.describe = describe;
+  bool write_failed = false;
   callbacks.on_result = [&](const batch::ResultLine& line) {
     *out << batch::to_json_line(line) << "\n";
     out->flush();  // a cluster job killed at its time limit keeps what it finished
+    write_failed = write_failed || !*out;
   };
   callbacks.on_progress = [&](const batch::BatchProgress& p) { progress.update(p); };
   const batch::BatchSummary s = batch::run_batch(jobs, options, callbacks);
@@ -92,6 +110,10 @@ int run_batch_command(const BatchArgs& a) {
     std::cerr << "batch: " << s.runs << " of " << jobs.size() << " runs written to " << a.out;
     if (s.failed > 0) std::cerr << ", " << s.failed << " failed (see their \"error\")";
     std::cerr << "\n";
+  }
+  if (write_failed) {
+    std::cerr << "pabt batch: " << a.out << ": cannot write the results\n";
+    return kExitBadInput;
   }
   if (s.interrupted) {
     std::cerr << "pabt batch: interrupted; the results of the finished runs are kept\n";
@@ -112,7 +134,7 @@ void add_batch_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"pabt", "replan", "both"}))
       ->default_str("pabt");
   cmd->add_option("--jobs,-j", a->jobs, "Runs at once (default: the number of CPUs)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, kMaxParallelRuns));
   cmd->add_option("--shard", a->shard,
                   "I/N: run only jobs I, I+N, I+2N, ... of the ordered job list (0 <= I < N); "
                   "concatenated shard outputs are the whole batch")
@@ -122,11 +144,11 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--timeout", a->timeout,
                   "Wall-clock limit of one run in seconds; a run past it is killed and recorded "
                   "as failed")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_up_to(executive::kMaxSimTimeLimit))
       ->default_str("600");
   cmd->add_option("--max-sim-time", a->max_sim_time,
                   "Simulated-time limit of every run (overrides the scenarios')")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_up_to(executive::kMaxSimTimeLimit));
   cmd->add_option("--program", a->program,
                   "The pabt executable that runs each job (default: this one)");
   cmd->add_flag("--without-disturbances", a->without_disturbances,

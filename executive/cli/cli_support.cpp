@@ -5,10 +5,12 @@
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <new>
 #include <ostream>
 #include <stdexcept>
 
 #include "executive/scenario_loader.hpp"
+#include "executive/scene_check.hpp"
 #include "planner/manipulation/manipulation_domain.hpp"
 #include "world/robot_model.hpp"
 #include "world/world_error.hpp"
@@ -21,27 +23,46 @@ executive::Scenario load(const std::filesystem::path& file, std::optional<std::u
   for (const auto& p : planner::manipulation::manipulation_vocabulary()) {
     options.predicates.push_back({p.name, p.param_types});
   }
-  options.arm_names = [](const std::filesystem::path& urdf) {
-    const world::RobotModel robot = world::RobotModel::load(urdf);  // outlives the loop
+  options.action_templates = planner::manipulation::manipulation_action_names();
+  std::optional<world::RobotModel> robot;  // read once, for the arm names and the scene check
+  options.arm_names = [&robot](const std::filesystem::path& urdf) {
+    robot = world::RobotModel::load(urdf);
     std::vector<std::string> names;
-    for (const auto& arm : robot.arms())
+    for (const auto& arm : robot->arms())
       names.push_back(arm.name);
     return names;
   };
-  return executive::load_scenario(file, options);
+  executive::Scenario s = executive::load_scenario(file, options);
+  if (robot) executive::check_scene(s, *robot);
+  return s;
 }
 
+// Every filesystem call takes an error_code: a name too long, a symlink loop or a folder
+// without permission is bad input with a message, never an uncaught filesystem_error.
 std::vector<std::filesystem::path> scenario_files(const std::vector<std::string>& paths) {
-  std::vector<std::filesystem::path> files;
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files;
+  const auto fail = [](const fs::path& p, const std::error_code& ec) {
+    throw std::runtime_error(p.string() + ": cannot read (" + ec.message() + ")");
+  };
   for (const std::string& p : paths) {
-    const std::filesystem::path path(p);
-    if (std::filesystem::is_directory(path)) {
-      for (const auto& e : std::filesystem::recursive_directory_iterator(path)) {
-        if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
-      }
-    } else {
+    const fs::path path(p);
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory) fail(path, ec);
+    if (!fs::is_directory(status)) {
       files.push_back(path);
+      continue;
     }
+    fs::recursive_directory_iterator it(path, ec), end;
+    if (ec) fail(path, ec);
+    fs::path last = path;  // the entry the iterator could not go past names the error
+    for (; it != end; it.increment(ec)) {
+      last = it->path();
+      std::error_code kind_error;  // an entry that vanished or loops is skipped, not fatal
+      if (it->is_regular_file(kind_error) && last.extension() == ".yaml") files.push_back(last);
+    }
+    if (ec) fail(last, ec);
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -69,6 +90,10 @@ int guarded(const std::function<int()>& body) {
     std::cerr << e.what() << "\n";
   } catch (const world::WorldError& e) {
     std::cerr << e.what() << "\n";
+  } catch (const std::bad_alloc&) {
+    // The last resort: the loaders bound every size they read (docs/scenario-format.md,
+    // "Ranges and limits"), so this is a limit that is still missing.
+    std::cerr << "pabt: error: out of memory (an input larger than the documented limits?)\n";
   } catch (const std::exception& e) {
     std::cerr << "pabt: error: " << e.what() << "\n";
   }

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "executive/cli/commands.hpp"
+#include "executive/cli/flag_checks.hpp"
 #include "executive/generate/rearrangement_scenario.hpp"
 
 namespace pabt::cli {
@@ -61,7 +62,8 @@ void add_generate_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--seed", a->seed,
                   "The file's seed: (start poses and the mover's speed are "
-                  "random ranges drawn from it)");
+                  "random ranges drawn from it)")
+      ->check(seed_value());
   cmd->add_flag("--no-mover", a->no_mover, "Leave the cleaning robot out");
   cmd->add_option("--row-length", a->row_length,
                   "Cubes per row and bin, the same at every N (default: a square grid, whose "

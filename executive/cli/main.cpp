@@ -14,14 +14,18 @@
 // Results go to standard output, errors to standard error. Exit codes: 0 success, 1 goal not
 // reached or a test failed, 2 bad input.
 
+#include <iostream>
+
 #include <CLI/CLI.hpp>
 
 #include "executive/cli/commands.hpp"
+#include "executive/cli/flag_checks.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"pabt: blended planning and acting with behavior trees (PA-BT), headless"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
+  app.set_version_flag("--version", "pabt " PABT_VERSION);
   int exit_code = 0;
   pabt::cli::add_run_command(app, exit_code);
   pabt::cli::add_validate_command(app, exit_code);
@@ -30,6 +34,10 @@ int main(int argc, char** argv) {
   pabt::cli::add_batch_command(app, exit_code);
   pabt::cli::add_summarize_command(app, exit_code);
   pabt::cli::add_generate_command(app, exit_code);
+  if (const auto unknown = pabt::cli::unknown_subcommand(app, argc, argv)) {
+    std::cerr << *unknown << "\n";
+    return pabt::cli::kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

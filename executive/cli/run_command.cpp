@@ -5,7 +5,9 @@
 #include <stdexcept>
 
 #include "executive/cli/commands.hpp"
+#include "executive/cli/flag_checks.hpp"
 #include "executive/executive.hpp"
+#include "executive/value_ranges.hpp"
 
 namespace pabt::cli {
 
@@ -74,14 +76,14 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run a scenario headless and print a summary");
   cmd->add_option("FILE", args->file, "Scenario file (YAML)")->required();
-  cmd->add_option("--seed", args->seed, "Seed (overrides the file's seed:)");
+  cmd->add_option("--seed", args->seed, "Seed (overrides the file's seed:)")->check(seed_value());
   cmd->add_option("--dot-dir", args->dot_dir,
                   "Write a DOT snapshot of the tree after every refinement and at the end");
   cmd->add_flag("--svg", args->svg, "Also render every DOT snapshot as SVG (Graphviz)");
   cmd->add_option("--trace", args->trace, "Write the run as JSON Lines");
   cmd->add_option("--report", args->report, "Write the run report as JSON");
   cmd->add_option("--max-sim-time", args->max_sim_time, "Simulated-time limit in seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_up_to(executive::kMaxSimTimeLimit));
   cmd->add_flag("--quiet", args->quiet, "Print only the summary");
   cmd->add_flag("--without-disturbances", args->without_disturbances,
                 "Leave out the scenario's events and faults, everything else drawn from the seed "
@@ -98,7 +100,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->default_str("add");
   cmd->add_option("--search-weight", args->weight,
                   "replan: f = g + weight * h in the plan search (1: A*)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_up_to(1000.0))
       ->default_str("1");
   cmd->footer(
       "Exit code: 0 goal reached, 1 not reached (unachievable or time limit), 2 bad input.");

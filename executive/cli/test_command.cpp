@@ -58,7 +58,20 @@ void add_test_command(CLI::App& app, int& exit_code) {
   cmd->add_option("PATH", *paths, "Scenario files or folders (searched for *.yaml)")->required();
   cmd->footer("Exit code: 0 when every scenario passes, 1 otherwise.");
   cmd->callback([paths, &exit_code] {
-    const auto files = scenario_files(*paths);
+    std::vector<std::filesystem::path> files;
+    if (const int rc = guarded([&] {
+          files = scenario_files(*paths);
+          return kExitOk;
+        });
+        rc != kExitOk) {
+      exit_code = rc;
+      return;
+    }
+    if (files.empty()) {
+      std::cerr << "pabt test: no scenario files (*.yaml) in the given folders\n";
+      exit_code = kExitBadInput;
+      return;
+    }
     std::vector<Row> rows;
     for (const auto& f : files) {
       rows.push_back(run_one(f));

@@ -44,7 +44,7 @@ void add_tree_commands(CLI::App& app, int& exit_code) {
   exp->add_option("FILE", *xml_file, "Scenario file")->required();
   exp->add_option("--format", *format, "Output format")->check(CLI::IsMember({"btcpp-xml"}));
   exp->add_flag("--initial", *xml_initial, "Export the initial tree instead (nothing is run)");
-  exp->callback([xml_file, xml_initial, &exit_code] {
+  exp->callback([xml_file, format, xml_initial, &exit_code] {  // `format` outlives the parse
     exit_code = guarded([&] {
       return with_tree(*xml_file, *xml_initial, [&](const bt::Tree& t, const std::string& name) {
         bt::write_btcpp_xml(t, std::cout, {.tree_id = name});

@@ -11,16 +11,23 @@ void add_validate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("FILE", *files, "Scenario files or folders")->required();
   cmd->footer("Prints FILE: ok for each valid file; exit code 2 if any is invalid.");
   cmd->callback([files, &exit_code] {
-    int worst = kExitOk;
-    for (const auto& file : scenario_files(*files)) {
-      const int rc = guarded([&] {
-        load(file, std::nullopt);
-        std::cout << file.string() << ": ok\n";
-        return kExitOk;
-      });
-      worst = std::max(worst, rc);
-    }
-    exit_code = worst;
+    exit_code = guarded([&] {
+      const auto found = scenario_files(*files);
+      if (found.empty()) {
+        std::cerr << "pabt validate: no scenario files (*.yaml) in the given folders\n";
+        return kExitBadInput;
+      }
+      int worst = kExitOk;
+      for (const auto& file : found) {
+        const int rc = guarded([&] {
+          load(file, std::nullopt);
+          std::cout << file.string() << ": ok\n";
+          return kExitOk;
+        });
+        worst = std::max(worst, rc);
+      }
+      return worst;
+    });
   });
 }
 

@@ -389,6 +389,11 @@ std::vector<PredicateInfo> manipulation_vocabulary() {
   };
 }
 
+std::vector<std::string> manipulation_action_names() {
+  return {"MoveTo",    "Pick",      "PickSide",       "Place", "PutDown",
+          "MoveAside", "PushAside", "WaitUntilClear", "GoTo",  "Recharge"};
+}
+
 Domain make_manipulation_domain(ManipulationContext& ctx) {
   Domain d;
   add_predicates(d, ctx);

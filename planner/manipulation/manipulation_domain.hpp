@@ -31,6 +31,10 @@ struct PredicateInfo {
 /// | `absent(object)` | the object is not in the world (removed by someone else) |
 std::vector<PredicateInfo> manipulation_vocabulary();
 
+/// The names of the domain's action templates (those `make_manipulation_domain` adds), for
+/// checking the actions a scenario's faults and expectations name before a domain exists.
+std::vector<std::string> manipulation_action_names();
+
 // A table, one row per line: clang-format would reflow it.
 // clang-format off
 /// The built-in manipulation domain over `ctx` (which must outlive it): the predicates above,

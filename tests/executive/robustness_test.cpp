@@ -106,5 +106,50 @@ TEST(Robustness, RandomEditsLoadOrFailCleanly) {
   }
 }
 
+// The error of loading `text`, or "" when it loads.
+std::string error_of(const std::string& name, const std::string& text) {
+  TempDir dir(name);
+  dir.write("robots/tiny.urdf", read_text(data_path("robots/tiny.urdf")));
+  const auto file = dir.write("good/case.yaml", text);
+  try {
+    load_scenario(file, test_options());
+  } catch (const ScenarioError& e) {
+    return std::string(e.what()).substr(file.string().size());
+  }
+  return "";
+}
+
+const std::string kHeader = "robot: {urdf: ../robots/tiny.urdf}\ngoals: [battery_ok]\n";
+
+TEST(Robustness, AListLongerThanTheLimitIsRefusedAtTheList) {
+  // 10 MB of waypoints took 1.3 GB to validate; the list is refused before it is read.
+  std::string waypoints;
+  for (int i = 0; i <= 10000; ++i)
+    waypoints += std::string(i == 0 ? "" : ", ") + "[" + std::to_string(i % 7) + ", 0, 0.1]";
+  EXPECT_EQ(
+      error_of("long_list", kHeader + "movers:\n  - {name: m, waypoints: [" + waypoints + "]}\n"),
+      ":4:27: waypoints: a list of 10001 items; at most 10000 are supported");
+}
+
+TEST(Robustness, AFileLargerThanTheLimitIsRefusedBeforeItIsParsed) {
+  const std::string comment = "# " + std::string(1000, 'x') + "\n";
+  std::string text = kHeader;
+  while (text.size() <= (4u << 20))
+    text += comment;
+  EXPECT_EQ(error_of("large_file", text), ": the file has " + std::to_string(text.size()) +
+                                              " bytes; a scenario file has at most 4194304");
+}
+
+TEST(Robustness, ANulByteInAMessageDoesNotEndIt) {
+  // what() is read up to the first NUL: the message went on no further than the name.
+  EXPECT_EQ(
+      error_of("nul", kHeader + "objects:\n  - {name: \"cu\\0be\", position: [0, 0, 0.05]}\n"),
+      ":4:11: name: 'cu\\0be' is not a valid name: use letters, digits, '_', '-' and '.'");
+  EXPECT_EQ(
+      error_of("raw_nul",
+               kHeader + "objects:\n  - {name: cube, mass: \"1" + std::string(1, '\0') + "5\"}\n"),
+      ":4:25: mass: expected a number, got the string \"1\\05\" (write numbers without quotes)");
+}
+
 }  // namespace
 }  // namespace pabt::executive

@@ -80,6 +80,7 @@ inline LoadOptions test_options() {
     }
     return {"left", "right"};
   };
+  options.action_templates = {"MoveTo", "Pick", "Place", "PutDown"};
   return options;
 }
 

@@ -74,6 +74,14 @@ struct DomainFixture : ::testing::Test {
   }
 };
 
+TEST_F(DomainFixture, ActionNamesAreTheTemplatesTheDomainAdds) {
+  // The scenario loader checks faults' actions against the names: they must not drift.
+  std::vector<std::string> names;
+  for (const ActionTemplate& t : domain.templates())
+    names.push_back(t.name);
+  EXPECT_EQ(names, manipulation_action_names());
+}
+
 TEST_F(DomainFixture, PredicatesReadTheWorld) {
   sim.step(24);
   EXPECT_TRUE(holds("hand_empty(arm)"));

@@ -18,3 +18,9 @@ add_test(NAME cli.batch
   COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/batch -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_cli_test.cmake)
 set_tests_properties(cli.batch PROPERTIES LABELS scenario TIMEOUT 300)
+
+# Bad input on the command line and in files: exit 2 and a located message, never a crash.
+add_test(NAME cli.bad_input
+  COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_input -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cli_test.cmake)
+set_tests_properties(cli.bad_input PROPERTIES LABELS scenario TIMEOUT 120)

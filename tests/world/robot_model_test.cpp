@@ -1,5 +1,8 @@
 // Loading robots from URDF: the shipped robots' structure, and clear errors for bad files.
 
+#include <filesystem>
+#include <fstream>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -15,6 +18,7 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using testing::robot_urdf;
 using testing::test_data;
+using ::testing::ThrowsMessage;
 
 std::vector<std::string> joint_names(const ArmModel& arm) {
   std::vector<std::string> out;
@@ -136,7 +140,7 @@ TEST_P(BadUrdfTest, GivesAClearError) {
     RobotModel::load(path);
     FAIL() << bad.file << " loaded";
   } catch (const WorldError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(path + ": ")) << e.what();
+    EXPECT_THAT(e.what(), HasSubstr(path + ":")) << e.what();
     EXPECT_THAT(e.what(), HasSubstr(bad.expected)) << e.what();
   }
 }
@@ -153,11 +157,61 @@ INSTANTIATE_TEST_SUITE_P(
         BadUrdf{"missing_tcp.urdf", "arm 'arm': missing TCP link 'arm_tcp'"},
         BadUrdf{"prismatic.urdf", "joint 'arm_j3': only revolute and fixed joints are supported"},
         BadUrdf{"no_arm.urdf", "no arm found"},
-        BadUrdf{"does_not_exist.urdf", "cannot read the file"}),
+        BadUrdf{"does_not_exist.urdf", "cannot read the file"},
+        // Found by fuzzing: each was accepted (urdfdom drops a collision or inertial it cannot
+        // parse and returns the model) or recursed without end; each is refused at its
+        // element's line, which urdfdom does not report.
+        BadUrdf{"self_loop.urdf", ":38: joint 'loop': its child is its parent ('arm_tcp')"},
+        BadUrdf{"nan_box.urdf", ":30: does not parse as URDF: Unable to parse component [nan]"},
+        BadUrdf{"zero_box.urdf",
+                ":31: link 'arm_gripper': collision size 0 must be a positive number"},
+        BadUrdf{"negative_cylinder.urdf",
+                ":24: link 'hand': collision radius -0.02 must be a positive number"},
+        BadUrdf{"nan_sphere.urdf",
+                ":23: does not parse as URDF: radius [nan] is not a valid float"},
+        BadUrdf{"word_mass.urdf", ":11: does not parse as URDF"},
+        BadUrdf{"nan_mass.urdf",
+                ":11: does not parse as URDF: Inertial: mass [nan] is not a float"},
+        BadUrdf{"negative_mass.urdf", ":12: link 'arm_l1': mass -2 must be a finite number"},
+        BadUrdf{"negative_inertia.urdf", ":12: link 'arm_l1': inertia iyy -1 must be a finite"},
+        BadUrdf{"nan_limit.urdf",
+                ":12: does not parse as URDF: lower value (nan) is not a valid float"}),
     [](const auto& info) {
       std::string name = info.param.file;
       return name.substr(0, name.find('.'));
     });
+
+// Writes `text` to a file of its own under the test's temporary folder.
+std::filesystem::path write_temp(const std::string& name, const std::string& text) {
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / name;
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(RobotModel, ALongChainIsRefusedWithTheLinkCount) {
+  // 12 000 links overflowed the stack of the recursive tree walk.
+  std::string urdf = "<robot name=\"chain\">\n<link name=\"l0\"/>\n";
+  for (int i = 1; i <= 12000; ++i) {
+    urdf += "<link name=\"l" + std::to_string(i) + "\"/><joint name=\"j" + std::to_string(i) +
+            "\" type=\"fixed\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" +
+            std::to_string(i) + "\"/></joint>\n";
+  }
+  urdf += "</robot>\n";
+  const auto file = write_temp("chain.urdf", urdf);
+  EXPECT_THAT([&] { RobotModel::load(file); },
+              ThrowsMessage<WorldError>(HasSubstr(
+                  file.string() + ": the robot has 12001 links; at most 1000 are supported")));
+}
+
+TEST(RobotModel, DeepNestingIsRefusedBeforeTheXmlParserRecurses) {
+  std::string urdf = "<?xml version=\"1.0\"?>\n<!-- <a><a><a> -->\n<robot name=\"deep\">\n";
+  for (int i = 0; i < 30000; ++i)
+    urdf += "<a x=\"1>2\">";
+  const auto file = write_temp("deep.urdf", urdf);
+  EXPECT_THAT([&] { RobotModel::load(file); },
+              ThrowsMessage<WorldError>(
+                  HasSubstr(file.string() + ":4: elements nest deeper than 100 levels")));
+}
 
 TEST(RobotModel, MissingLinkErrorSaysWhichJointNamesIt) {
   try {

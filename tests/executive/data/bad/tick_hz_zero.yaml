@@ -1,4 +1,4 @@
-# expect: 6:12: tick_hz: must be > 0, got 0
+# expect: 6:12: tick_hz: must be in (0, 1000], got 0
 robot:
   urdf: ../robots/tiny.urdf
 goals: [battery_ok]

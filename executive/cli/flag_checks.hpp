@@ -1,0 +1,33 @@
+#pragma once
+
+// Checks of the command line's numbers, as CLI11 validators: each reads the text as written
+// (CLI11's own conversions take "nan" and "inf", wrap "-1" into an unsigned, and saturate
+// numbers too large), and refuses it with the range, so that the error names the flag and
+// the values it takes.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace pabt::cli {
+
+/// A finite decimal number in (0, max].
+CLI::Validator positive_up_to(double max);
+
+/// A decimal integer in [min, max].
+CLI::Validator integer_in(std::int64_t min, std::int64_t max);
+
+/// A seed: a decimal integer in [0, 2^64 - 1].
+CLI::Validator seed_value();
+
+/// "pabt: unknown command 'frobnicate' (did you mean 'run'?; commands: run, ...)" when the
+/// first argument is neither an option nor one of `app`'s subcommands (CLI11 would only say
+/// "A subcommand is required").
+std::optional<std::string> unknown_subcommand(const CLI::App& app, int argc, char** argv);
+
+/// `text` for a message: as written, but at most 40 characters.
+std::string shown(const std::string& text);
+
+}  // namespace pabt::cli

@@ -1,0 +1,88 @@
+# Bad input on the command line and in files that `pabt validate` must refuse: each check
+# runs the program and wants exit 2 with one located line (and never a crash, exit 134 or
+# 139, or a silent success). Fast: nothing runs longer than a second of simulated time.
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+set(DATA "${SOURCE}/tests/scenarios/data")
+
+function(expect_run code)
+  cmake_parse_arguments(A "" "OUT_MATCH;ERR_MATCH" "ARGS" ${ARGN})
+  execute_process(COMMAND "${PABT}" ${A_ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err WORKING_DIRECTORY "${SOURCE}")
+  if(NOT rc EQUAL code)
+    message(FATAL_ERROR "pabt ${A_ARGS}: exit ${rc}, expected ${code}\nstdout: ${out}\nstderr: ${err}")
+  endif()
+  if(A_OUT_MATCH AND NOT out MATCHES "${A_OUT_MATCH}")
+    message(FATAL_ERROR "pabt ${A_ARGS}: stdout does not match '${A_OUT_MATCH}':\n${out}")
+  endif()
+  if(A_ERR_MATCH AND NOT err MATCHES "${A_ERR_MATCH}")
+    message(FATAL_ERROR "pabt ${A_ARGS}: stderr does not match '${A_ERR_MATCH}':\n${err}")
+  endif()
+endfunction()
+
+# ---- numbers on the command line: the flag named, never NaN, never wrapped or saturated ----
+set(quick scenarios/unachievable.yaml)
+expect_run(2 ARGS run ${quick} --max-sim-time nan
+           ERR_MATCH "--max-sim-time: expected a number in \\(0, 1000000\\], got 'nan'")
+expect_run(2 ARGS run ${quick} --max-sim-time inf ERR_MATCH "--max-sim-time: expected")
+expect_run(2 ARGS run ${quick} --max-sim-time 1e400 ERR_MATCH "--max-sim-time: expected")
+expect_run(2 ARGS run ${quick} --seed -1
+           ERR_MATCH "--seed: expected an integer in \\[0, 18446744073709551615\\], got '-1'")
+expect_run(2 ARGS run ${quick} --seed 99999999999999999999 ERR_MATCH "--seed: expected")
+expect_run(2 ARGS run ${quick} --search-weight nan ERR_MATCH "--search-weight: expected")
+expect_run(2 ARGS batch ${quick} --seeds 1 --out ${WORK}/r.jsonl --timeout nan
+           ERR_MATCH "--timeout: expected a number in")
+expect_run(2 ARGS batch ${quick} --seeds 1 --out ${WORK}/r.jsonl --jobs -1
+           ERR_MATCH "--jobs: expected an integer in \\[1, 1024\\], got '-1'")
+expect_run(2 ARGS batch ${quick} --seeds 1..1000000000 --out ${WORK}/r.jsonl
+           ERR_MATCH "--seeds 1..1000000000: .* is more than 1000000 runs")
+
+# ---- commands ----
+expect_run(2 ARGS frobnicate ERR_MATCH "unknown command 'frobnicate'; the commands are run, ")
+expect_run(2 ARGS rnu x.yaml ERR_MATCH "unknown command 'rnu' \\(did you mean 'run'\\?\\)")
+expect_run(0 ARGS --version OUT_MATCH "^pabt [0-9]+\\.[0-9]+\\.[0-9]+")
+# The documented export: the --format value outlived its option's callback only by luck
+# (CLI11 wrote it into a freed string; AddressSanitizer: heap-use-after-free).
+expect_run(0 ARGS export ${quick} --format btcpp-xml --initial OUT_MATCH "<root BTCPP_format=\"4\"")
+
+# ---- files and folders ----
+file(MAKE_DIRECTORY "${WORK}/empty")
+expect_run(2 ARGS validate ${WORK}/empty ERR_MATCH "no scenario files")
+expect_run(2 ARGS test ${WORK}/empty ERR_MATCH "no scenario files")
+string(REPEAT "n" 300 long_name)
+expect_run(2 ARGS validate ${WORK}/${long_name}.yaml ERR_MATCH "File name too long")
+file(CREATE_LINK loop.yaml "${WORK}/loop.yaml" SYMBOLIC)
+expect_run(2 ARGS validate ${WORK}/loop.yaml ERR_MATCH "loop.yaml: cannot read \\(Too many levels")
+
+# ---- write errors name the file ----
+expect_run(2 ARGS run ${quick} --quiet --trace /dev/full ERR_MATCH "/dev/full: cannot write the trace")
+expect_run(2 ARGS run ${quick} --quiet --report /dev/full ERR_MATCH "/dev/full: cannot write the report")
+expect_run(2 ARGS run ${quick} --quiet --dot-dir /dev/full/dot ERR_MATCH "/dev/full/dot")
+expect_run(2 ARGS batch ${quick} --seeds 1 --quiet -o /dev/full
+           ERR_MATCH "/dev/full: cannot write the results")
+
+# ---- summarize counts only outcomes that exist ----
+file(WRITE "${WORK}/bogus.jsonl"
+     "{\"job\": 0, \"scenario\": \"s\", \"seed\": 1, \"executive\": \"pabt\", \"outcome\": \"bogus\", \"expected_outcome\": \"bogus\", \"success\": true}\n")
+expect_run(2 ARGS summarize ${WORK}/bogus.jsonl
+           ERR_MATCH "bogus.jsonl:1: not a batch result: unknown outcome 'bogus'")
+
+# ---- validate refuses what run would refuse, at the place in the file ----
+expect_run(2 ARGS validate ${DATA}/arm_start_wrong_count.yaml
+           ERR_MATCH "arm_start_wrong_count.yaml:5:20: scene: robot.arm_start: arm 'arm' has 4 joints, 6 values given")
+expect_run(2 ARGS validate ${DATA}/robot_start_in_furniture.yaml
+           ERR_MATCH "robot_start_in_furniture.yaml:4:10: the robot at its start .* touches furniture 'table'")
+expect_run(2 ARGS validate ${DATA}/object_inside_furniture.yaml
+           ERR_MATCH "object_inside_furniture.yaml:10:12: object 'cube' is inside furniture 'table'")
+expect_run(2 ARGS validate ${DATA}/object_floating.yaml
+           ERR_MATCH "object_floating.yaml:8:12: object 'cube' floats: its bottom is at z = 1.48 m")
+expect_run(2 ARGS validate ${DATA}/object_below_floor.yaml
+           ERR_MATCH "object_below_floor.yaml:8:12: object 'cube' reaches below the floor")
+expect_run(2 ARGS validate ${DATA}/region_out_of_reach.yaml
+           ERR_MATCH "region_out_of_reach.yaml:12:12: region 'shelf_top' starts at z = 1.9 m, out of every arm's reach")
+expect_run(2 ARGS validate ${DATA}/fault_unknown_template.yaml
+           ERR_MATCH "fault_unknown_template.yaml:11:[0-9]+: action: unknown action 'Grasp'.*the actions are MoveTo, Pick")
+expect_run(2 ARGS validate ${DATA}/urdf_nan_size.yaml
+           ERR_MATCH "urdf_nan_size.yaml:3:9: robot URDF 'nan_box.urdf': [^ ]*nan_box.urdf:30: does not parse as URDF: Unable to parse component \\[nan\\]")
+# ... and the library stays valid.
+expect_run(0 ARGS validate scenarios)
