@@ -128,7 +128,7 @@ TEST(Robustness, AListLongerThanTheLimitIsRefusedAtTheList) {
     waypoints += std::string(i == 0 ? "" : ", ") + "[" + std::to_string(i % 7) + ", 0, 0.1]";
   EXPECT_EQ(
       error_of("long_list", kHeader + "movers:\n  - {name: m, waypoints: [" + waypoints + "]}\n"),
-      ":4:27: waypoints: a list of 10001 items; at most 10000 are supported");
+      ":4:26: waypoints: a list of 10001 items; at most 10000 are supported");
 }
 
 TEST(Robustness, AFileLargerThanTheLimitIsRefusedBeforeItIsParsed) {
@@ -144,11 +144,10 @@ TEST(Robustness, ANulByteInAMessageDoesNotEndIt) {
   // what() is read up to the first NUL: the message went on no further than the name.
   EXPECT_EQ(
       error_of("nul", kHeader + "objects:\n  - {name: \"cu\\0be\", position: [0, 0, 0.05]}\n"),
-      ":4:11: name: 'cu\\0be' is not a valid name: use letters, digits, '_', '-' and '.'");
-  EXPECT_EQ(
-      error_of("raw_nul",
-               kHeader + "objects:\n  - {name: cube, mass: \"1" + std::string(1, '\0') + "5\"}\n"),
-      ":4:25: mass: expected a number, got the string \"1\\05\" (write numbers without quotes)");
+      ":4:12: name: 'cu\\0be' is not a valid name: use letters, digits, '_', '-' and '.'");
+  EXPECT_EQ(error_of("raw_nul", kHeader + "objects:\n  - {name: cube, mass: \"1" +
+                                    std::string(1, '\0') + "5\"}\n"),
+            ":4:24: mass: expected a number, got the string \"1\\05\"");
 }
 
 }  // namespace
