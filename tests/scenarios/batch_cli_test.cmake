@@ -133,8 +133,9 @@ if(XMLLINT)
 endif()
 
 # Failed runs become result lines with an error, and the batch finishes with exit code 1: a file
-# that does not load (not run at all), a run that throws (a scene the world rejects), next to a
-# run that works.
+# that does not load (not run at all), a scene the world would reject (found while loading, at
+# its place in the file, since validation runs the world's scene checks), next to a run that
+# works.
 file(WRITE "${WORK}/bad.yaml" "name: bad\nrobot:\n  urdf: robots/none.urdf\ngoals: [battery_ok]\n")
 file(WRITE "${WORK}/throws.yaml" "name: throws
 robot:
@@ -163,7 +164,7 @@ endif()
 if(NOT good MATCHES "\"outcome\":\"goal_reached\".*\"error\":null")
   message(FATAL_ERROR "good line: ${good}")
 endif()
-if(NOT throws MATCHES "\"scenario\":\"throws\".*\"outcome\":\"error\".*\"error\":\"exit code 2: scene: robot.arm_start")
+if(NOT throws MATCHES "\"scenario\":\"throws\".*\"outcome\":\"error\".*\"error\":\"[^\"]*throws.yaml:4:20: scene: robot.arm_start")
   message(FATAL_ERROR "throwing run's line: ${throws}")
 endif()
 pabt_expect(0 ARGS summarize ${WORK}/failed.jsonl OUT_MATCH "throws +pabt +1 +0 % +1")
