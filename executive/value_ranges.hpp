@@ -28,9 +28,9 @@ inline constexpr double kMaxStepsPerTick = 1000.0;
 /// Any list (objects, furniture, regions, movers, waypoints, events, faults, goals) has at
 /// most this many items.
 inline constexpr std::size_t kMaxListLength = 10000;
-/// A scenario file is at most this many bytes (yaml-cpp holds ~130 bytes per byte read; the
-/// largest generated scene, 1000 objects, is ~200 kB).
-inline constexpr std::size_t kMaxScenarioBytes = 4u << 20;
+/// A scenario file is at most this many bytes: yaml-cpp holds ~90 bytes per byte read (a 3 MB
+/// list of waypoints took 260 MB and 15 s), and a generated 1000-object scene is ~190 kB.
+inline constexpr std::size_t kMaxScenarioBytes = 1u << 20;
 
 /// The counts of `limits:`.
 inline constexpr std::int64_t kMaxExpansionsLimit = 1'000'000;

@@ -134,10 +134,10 @@ TEST(Robustness, AListLongerThanTheLimitIsRefusedAtTheList) {
 TEST(Robustness, AFileLargerThanTheLimitIsRefusedBeforeItIsParsed) {
   const std::string comment = "# " + std::string(1000, 'x') + "\n";
   std::string text = kHeader;
-  while (text.size() <= (4u << 20))
+  while (text.size() <= (1u << 20))
     text += comment;
   EXPECT_EQ(error_of("large_file", text), ": the file has " + std::to_string(text.size()) +
-                                              " bytes; a scenario file has at most 4194304");
+                                              " bytes; a scenario file has at most 1048576");
 }
 
 TEST(Robustness, ANulByteInAMessageDoesNotEndIt) {
