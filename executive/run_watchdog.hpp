@@ -10,12 +10,13 @@
 #include <functional>
 
 #include "executive/scenario.hpp"
+#include "executive/value_ranges.hpp"
 
 namespace pabt::executive {
 
-/// The most physics steps one tick may ask for (the default rates ask for 24), and one run in
-/// all (the default 300 s at 240 Hz are 72 000; 10^8 are about 116 simulated hours at 240 Hz).
-inline constexpr double kMaxStepsPerTick = 10'000;
+/// The most physics steps one run may ask for in all (the default 300 s at 240 Hz are 72 000;
+/// 10^8 are about 116 simulated hours at 240 Hz). One tick's bound, kMaxStepsPerTick, is the
+/// loader's (value_ranges.hpp).
 inline constexpr double kMaxStepsPerRun = 1e8;
 
 /// The physics steps each tick advances the world by, as the simulation counts them:

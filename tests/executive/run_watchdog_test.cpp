@@ -60,10 +60,10 @@ TEST(RunBounds, APhysicsRateBelowHalfTheControlRateNeverAdvancesTime) {
 TEST(RunBounds, AstronomicStepCountsAreRefused) {
   Scenario s = small_scene();
   s.world.physics.step_hz = 1e300;
-  EXPECT_NE(refusal(s, 10).find("physics steps per tick; at most 10000"), std::string::npos);
+  EXPECT_NE(refusal(s, 10).find("physics steps per tick; at most 1000"), std::string::npos);
   s = small_scene();
   s.limits.tick_hz = 1e-9;
-  EXPECT_NE(refusal(s, 10).find("physics steps per tick; at most 10000"), std::string::npos);
+  EXPECT_NE(refusal(s, 10).find("physics steps per tick; at most 1000"), std::string::npos);
   s = small_scene();
   EXPECT_EQ(refusal(s, 1e9),
             "physics.step_hz 240 and limits.tick_hz 10 and the simulated-time limit 1000000000 s "
