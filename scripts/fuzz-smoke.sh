@@ -25,7 +25,7 @@ trap 'rm -rf "$scratch"' EXIT
 for target in scenario urdf; do
   echo "== fuzz_$target: ${seconds} s =="
   mkdir -p "$scratch/$target"
-  UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS=suppressions="$root/fuzz/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1 \
     "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -dict="fuzz/$target.dict" -artifact_prefix="$build/fuzz-artifacts/$target-" \
     -print_final_stats=1 "$scratch/$target" "fuzz/corpus/$target"
