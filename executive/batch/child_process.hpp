@@ -57,7 +57,8 @@ struct InheritedFd {
 /// /dev/null unless `fds` gives them, and the descriptors `fds`. It leads its own process
 /// group, so that killing it also kills whatever it started, and it is killed (SIGKILL) when
 /// the parent dies, however the parent dies (Linux PR_SET_PDEATHSIG): no run outlives its
-/// batch.
+/// batch. (The kernel sends it when the thread that started the child ends: start children
+/// from a thread that lives as long as they should.)
 class ChildProcess {
  public:
   /// Starts the child. Throws std::runtime_error when fork fails; a program that cannot be

@@ -115,7 +115,10 @@ TEST_P(MutatedScenarios, RunToANamedOutcomeOrAreRefusedWithAPlace) {
   fs::create_directories(dir);
   fs::create_directory_symlink(source.parent_path() / "robots", dir / "robots");
 
-  std::mt19937_64 rng(std::hash<std::string>{}(name) % 1000003);
+  std::uint64_t seed = 0;  // from the name: the same mutations with any standard library
+  for (const char c : name)
+    seed = seed * 131 + static_cast<unsigned char>(c);
+  std::mt19937_64 rng(seed);
   int ran = 0, refused = 0, refused_at_run = 0;
   for (int i = 0; i < kMutationsPerScenario; ++i) {
     const auto [yaml, what] = mutate(text, rng);
