@@ -1,11 +1,15 @@
 #include "fuzz/fuzz_files.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 namespace pabt::fuzz {
@@ -17,9 +21,29 @@ void remove_work_dir() {
   std::filesystem::remove_all(work_dir(), ignored);
 }
 
+constexpr std::string_view kPrefix = "pabt-fuzz-";
+
+// A fuzzer that crashed, timed out or was killed (libFuzzer ends such a process itself, and
+// -fork ends its jobs) could not remove its folder: the next one removes the folders of
+// processes that no longer exist.
+void remove_stale_work_dirs(const std::filesystem::path& temp) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(temp, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(kPrefix, 0) != 0) continue;
+    const std::string pid = name.substr(kPrefix.size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      std::filesystem::remove_all(e.path(), ignored);
+    }
+  }
+}
+
 std::filesystem::path make_work_dir() {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("pabt-fuzz-" + std::to_string(::getpid()));
+  const std::filesystem::path temp = std::filesystem::temp_directory_path();
+  remove_stale_work_dirs(temp);
+  const std::filesystem::path dir = temp / (std::string(kPrefix) + std::to_string(::getpid()));
   std::filesystem::create_directories(dir / "robots");
   std::filesystem::create_directories(dir / "case");
   const std::filesystem::path source(PABT_SOURCE_DIR);
