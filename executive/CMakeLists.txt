@@ -40,11 +40,26 @@ add_library(pabt_executive
   run_report.cpp
   run_session.cpp
   trace_writer.cpp
+  world_recorder.cpp
 )
 target_include_directories(pabt_executive PUBLIC ${PABT_SOURCE_ROOT})
 target_link_libraries(pabt_executive
   PUBLIC pabt_scenario pabt_planner
   PRIVATE nlohmann_json::nlohmann_json pabt_options)
+
+# The replay page (pabt run --html, pabt replay): a trace -> one self-contained HTML file. The
+# page's template, stylesheet and script live in replay/ and are compiled in; three.js is read
+# from Debian's libjs-three when a page is written.
+include(PabtEmbedFiles)
+set(PABT_REPLAY_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/replay_assets.cpp)
+pabt_embed_files(${PABT_REPLAY_ASSETS} pabt::executive::replay
+  ${CMAKE_CURRENT_SOURCE_DIR}/replay/page.html.in kPageTemplate
+  ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.css kReplayCss
+  ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.js kReplayJs)
+add_library(pabt_replay replay/replay_page.cpp ${PABT_REPLAY_ASSETS})
+target_include_directories(pabt_replay PUBLIC ${PABT_SOURCE_ROOT})
+target_link_libraries(pabt_replay PRIVATE pabt_executive nlohmann_json::nlohmann_json pabt_options)
+target_compile_features(pabt_replay PUBLIC cxx_std_20)
 
 # Batch runs over seeds and their summaries: job lists and shards, child processes, result
 # lines, statistics, tables and SVG plots. POSIX and the standard library (+ JSON) only, so that
@@ -78,12 +93,13 @@ add_executable(pabt
   cli/cli_support.cpp
   cli/generate_command.cpp
   cli/main.cpp
+  cli/replay_command.cpp
   cli/run_command.cpp
   cli/summarize_command.cpp
   cli/test_command.cpp
   cli/tree_commands.cpp
   cli/validate_command.cpp
 )
-target_link_libraries(pabt PRIVATE pabt_executive pabt_batch pabt_generate CLI11::CLI11 pabt_options)
+target_link_libraries(pabt PRIVATE pabt_executive pabt_replay pabt_batch pabt_generate CLI11::CLI11 pabt_options)
 # `pabt generate` names this tree's robot URDF by default.
 target_compile_definitions(pabt PRIVATE PABT_SOURCE_DIR="${PABT_SOURCE_ROOT}")

@@ -48,6 +48,8 @@ struct RunOptions {
   std::filesystem::path dot_dir;
   bool svg = false;
   std::filesystem::path trace_file;  ///< JSON Lines trace (nothing when empty)
+  /// Periodic world-state samples per simulated second in the trace (0: only at events).
+  double trace_poses_hz = 5.0;
   std::function<void(const Progress&)> on_progress;
 };
 

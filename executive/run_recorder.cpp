@@ -30,15 +30,17 @@ bool halted_by_its_goal(const bt::Action& action) {
 
 void RunRecorder::on_halt(const bt::Node& node) {
   ++report_.halts;
+  std::string reason = "preempted";
   if (const auto* a = dynamic_cast<const bt::Action*>(&node)) {
     const bool achieved = halted_by_its_goal(*a);
-    record_action(*a, ActionEvent::Kind::Halted, achieved ? "goal achieved" : "preempted");
+    if (achieved) reason = "goal achieved";
+    record_action(*a, ActionEvent::Kind::Halted, reason);
     report_.actions.back().goal_achieved = achieved;
   }
   if (trace_.enabled()) {
     const double t = now_();
     const bt::Node* n = &node;
-    after_tick_.push_back([this, t, n] { trace_.halt(t, *n); });
+    after_tick_.push_back([this, t, n, reason] { trace_.halt(t, *n, reason); });
   }
 }
 

@@ -37,7 +37,9 @@ RunSession::RunSession(const Scenario& s, RunOptions o)
       tree([this] { return sim.time(); }),
       trace(options.trace_file),
       snapshots(options.dot_dir, options.svg),
-      recorder(report, trace, [this] { return sim.time(); }) {
+      recorder(report, trace, [this] { return sim.time(); }),
+      world_recorder(trace, sim, ctx, tree, options.trace_poses_hz) {
+  trace.set_explainer([this](const planner::Literal& l) { return why_false(l, sim, ctx); });
   report.scenario = s.name;
   report.file = s.file;
   report.seed = s.seed;
@@ -57,6 +59,7 @@ void RunSession::start(Strategy& strategy) {
       add_for_each_goal(g, object);
   }
   tree.add_observer(recorder);
+  tree.add_observer(world_recorder);
 }
 
 bool RunSession::has_tag(const std::string& object, const std::string& tag) const {
@@ -80,6 +83,7 @@ void RunSession::add_for_each_goal(const GoalSpec& g, const std::string& object)
 void RunSession::on_world_report(const world::Report& r) {
   report.world_events.push_back(r);
   trace.world_event(r);
+  world_recorder.world_report();
   if (r.kind != "AddObject") return;
   for (const auto& e : scenario.world.events) {
     if (e.name != r.name || e.kind != world::EventSpec::Kind::AddObject) continue;
@@ -115,9 +119,11 @@ std::optional<planner::Literal> RunSession::first_unmet_goal() {
 }
 
 bt::Status RunSession::tick() {
+  world_recorder.before_tick();
   const bt::Status s = tree.tick();
   ++report.ticks;
   recorder.end_tick(tree.tick_count(), s);
+  world_recorder.end_tick();
   return s;
 }
 
@@ -135,6 +141,7 @@ RunReport RunSession::run() {
   const double max_time = options.max_sim_time.value_or(scenario.limits.max_sim_time);
   const double dt = 1.0 / scenario.limits.tick_hz;
   trace.start(scenario.name, scenario.seed, scenario.limits.tick_hz);
+  world_recorder.start(scenario);
   snapshot("initial", scenario.name + ": initial tree");
   std::optional<Outcome> outcome;
   // Planning CPU so far: the planner's, and what actions spent on motion queries when they
@@ -200,6 +207,7 @@ RunReport RunSession::run() {
   // time; what actions did when they started (re-planned routes, arm paths) is added here.
   report.action_motion_cpu_seconds = action_motion_cpu();
   report.tree_nodes = tree.size();
+  world_recorder.finish();
   trace.end(sim.time(), *outcome, report.ticks, report.planner.expansions);
   report.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -12,6 +12,7 @@
 #include "executive/run_report.hpp"
 #include "executive/scenario.hpp"
 #include "executive/trace_writer.hpp"
+#include "executive/world_recorder.hpp"
 #include "planner/domain.hpp"
 #include "planner/manipulation/manipulation_context.hpp"
 #include "world/simulation.hpp"
@@ -68,6 +69,7 @@ class RunSession {
   TraceWriter trace;
   DotSnapshots snapshots;
   RunRecorder recorder;
+  WorldRecorder world_recorder;  ///< the trace's scene, poses, node tables and routes
 
  private:
   bool has_tag(const std::string& object, const std::string& tag) const;

@@ -58,11 +58,12 @@ void TraceWriter::tick(double t, std::uint64_t tick, bt::Status result,
   line(j.dump());
 }
 
-void TraceWriter::halt(double t, const bt::Node& node) {
+void TraceWriter::halt(double t, const bt::Node& node, const std::string& reason) {
   if (!out_) return;
   Json j = event("halt", t);
   j["id"] = node.id();
   j["name"] = node.name();
+  j["reason"] = reason;
   line(j.dump());
 }
 
@@ -84,6 +85,9 @@ void TraceWriter::refinement(double t, const planner::RefineResult& r) {
       const planner::ExpansionReport& x = *r.expansion;
       Json j = event("expansion", t);
       j["condition"] = x.condition.to_string();
+      if (explain_) {
+        if (std::string why = explain_(x.condition); !why.empty()) j["why"] = std::move(why);
+      }
       j["node"] = x.condition_node;
       j["subtree"] = x.subtree;
       j["depth"] = x.depth;
@@ -149,6 +153,10 @@ void TraceWriter::world_event(const world::Report& r) {
   j["kind"] = r.kind;
   j["description"] = r.description;
   line(j.dump());
+}
+
+void TraceWriter::raw(const std::string& json) {
+  if (out_) line(json);
 }
 
 void TraceWriter::end(double t, Outcome outcome, std::uint64_t ticks, std::size_t expansions) {

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "executive/cli/cli_support.hpp"
+#include "executive/replay/replay_page.hpp"
 
 namespace pabt::cli {
 
@@ -14,5 +15,10 @@ void add_tree_commands(CLI::App& app, int& exit_code);  // `dot` and `export`
 void add_batch_command(CLI::App& app, int& exit_code);
 void add_summarize_command(CLI::App& app, int& exit_code);
 void add_generate_command(CLI::App& app, int& exit_code);  // `generate rearrangement`
+void add_replay_command(CLI::App& app, int& exit_code);
+
+/// The line `pabt run --html` and `pabt replay` print about the page they wrote.
+void print_page_written(const std::filesystem::path& page,
+                        const executive::replay::PageStats& stats, std::ostream& out);
 
 }  // namespace pabt::cli

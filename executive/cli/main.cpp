@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   pabt::cli::add_batch_command(app, exit_code);
   pabt::cli::add_summarize_command(app, exit_code);
   pabt::cli::add_generate_command(app, exit_code);
+  pabt::cli::add_replay_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
@@ -14,8 +15,9 @@ namespace {
 struct RunArgs {
   std::string file;
   std::optional<std::uint64_t> seed;
-  std::string dot_dir, trace, report;
+  std::string dot_dir, trace, report, html;
   std::optional<double> max_sim_time;
+  double trace_poses_hz = 5.0;
   bool svg = false;
   bool quiet = false;
   bool without_disturbances = false;
@@ -38,6 +40,15 @@ int run(const RunArgs& a) {
   options.dot_dir = a.dot_dir;
   options.svg = a.svg;
   options.trace_file = a.trace;
+  // The page is written from the trace: without --trace, from a temporary one.
+  std::optional<executive::replay::ThreeJs> three;
+  std::filesystem::path page_trace = a.trace;
+  if (!a.html.empty()) {
+    three = executive::replay::load_three();  // before the run: a missing package fails fast
+    if (page_trace.empty()) page_trace = a.html + ".trace.jsonl";
+    options.trace_file = page_trace;
+  }
+  options.trace_poses_hz = a.trace_poses_hz;
   const bool live = !a.quiet && isatty(STDERR_FILENO) != 0;
   if (live) {
     options.on_progress = [](const executive::Progress& p) {
@@ -65,6 +76,11 @@ int run(const RunArgs& a) {
     if (!report_file.flush()) throw std::runtime_error(a.report + ": cannot write the report");
     std::cout << "  report: " << a.report << "\n";
   }
+  if (three) {
+    print_page_written(a.html, executive::replay::write_replay_page(page_trace, a.html, *three),
+                       std::cout);
+    if (a.trace.empty()) std::filesystem::remove(page_trace);
+  }
   return report.outcome == executive::Outcome::GoalReached ? kExitOk : kExitNotReached;
 }
 
@@ -79,6 +95,14 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "Write a DOT snapshot of the tree after every refinement and at the end");
   cmd->add_flag("--svg", args->svg, "Also render every DOT snapshot as SVG (Graphviz)");
   cmd->add_option("--trace", args->trace, "Write the run as JSON Lines");
+  cmd->add_option("--html", args->html,
+                  "Write the replay page: the world and the tree over time, one HTML file that "
+                  "opens offline (three.js from libjs-three, the trees rendered by Graphviz)");
+  cmd->add_option("--trace-poses-hz", args->trace_poses_hz,
+                  "World-state samples per simulated second in the trace, besides those at "
+                  "every action start/end, halt, event and fault (0: only those)")
+      ->check(CLI::NonNegativeNumber)
+      ->default_str("5");
   cmd->add_option("--report", args->report, "Write the run report as JSON");
   cmd->add_option("--max-sim-time", args->max_sim_time, "Simulated-time limit in seconds")
       ->check(CLI::PositiveNumber);

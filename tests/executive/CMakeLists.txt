@@ -17,4 +17,10 @@ pabt_add_unit_tests(pabt_executive_tests LAYER executive
     executive_run_test.cpp
     expectations_test.cpp
     replan_executive_test.cpp
-  LIBS pabt_executive)
+    world_recorder_test.cpp
+  LIBS pabt_executive nlohmann_json::nlohmann_json)
+
+# The replay page: a real run's trace -> one self-contained HTML file.
+pabt_add_unit_tests(pabt_replay_tests LAYER executive
+  SOURCES replay_page_test.cpp
+  LIBS pabt_replay pabt_executive nlohmann_json::nlohmann_json)

@@ -1,0 +1,37 @@
+#include <iostream>
+
+#include "executive/cli/commands.hpp"
+#include "executive/replay/replay_page.hpp"
+
+namespace pabt::cli {
+
+void print_page_written(const std::filesystem::path& page, const executive::replay::PageStats& s,
+                        std::ostream& out) {
+  out << "  replay page: " << page.string() << " (" << (s.bytes + 512) / 1024
+      << " KiB: " << s.pose_samples << " pose samples, " << s.ticks << " ticks, " << s.tree_versions
+      << " tree versions, " << s.timeline_entries << " timeline entries)\n";
+}
+
+void add_replay_command(CLI::App& app, int& exit_code) {
+  auto trace = std::make_shared<std::string>();
+  auto page = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay",
+      "Write the replay page of a trace: one HTML file that shows the world and the "
+      "tree over time, offline");
+  cmd->add_option("TRACE", *trace, "A trace written by pabt run --trace (JSON Lines)")->required();
+  cmd->add_option("-o,--output", *page, "The page to write (HTML)")->required();
+  cmd->footer(
+      "Exit code: 0 written, 2 bad input (an unreadable trace, three.js or Graphviz "
+      "missing).");
+  cmd->callback([trace, page, &exit_code] {
+    exit_code = guarded([&] {
+      const executive::replay::ThreeJs three = executive::replay::load_three();
+      print_page_written(*page, executive::replay::write_replay_page(*trace, *page, three),
+                         std::cout);
+      return kExitOk;
+    });
+  });
+}
+
+}  // namespace pabt::cli

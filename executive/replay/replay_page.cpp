@@ -1,0 +1,440 @@
+#include "executive/replay/replay_page.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "executive/dot_snapshots.hpp"
+
+namespace pabt::executive::replay {
+
+// The page's template, stylesheet and script (executive/replay/, embedded by CMake).
+extern const std::string_view kPageTemplate;
+extern const std::string_view kReplayCss;
+extern const std::string_view kReplayJs;
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// ---- the tree's versions as DOT, rendered in one Graphviz run ------------------------------
+
+std::string dot_escape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out.push_back('\\');
+    out.push_back(c);
+  }
+  return out;
+}
+
+struct TreeVersion {
+  double t = 0.0;
+  Json nodes;             // [[id, parent, kind, name(, label)]]
+  std::string label;      // what made it: "expansion of holding(arm, cube)"
+  std::set<long> newest;  // the subtree the last expansion grew
+};
+
+// The DOT of one version in the notation of bt/dot_export.hpp (shapes, symbols, the PPA's
+// double border); the newest subtree is drawn with a thick blue border. Fill colours are left
+// white: the page colours nodes by their status at the tick shown.
+std::string version_dot(const TreeVersion& v, std::size_t index) {
+  std::ostringstream o;
+  o << "digraph v" << index << " {\n"
+    << "  graph [ordering=out, rankdir=TB, nodesep=0.25, ranksep=0.4, fontname=\"Helvetica\"];\n"
+    << "  node [style=filled, fillcolor=\"#ffffff\", fontname=\"Helvetica\", fontsize=11, "
+       "margin=\"0.08,0.04\"];\n"
+    << "  edge [arrowhead=none];\n";
+  for (const Json& n : v.nodes) {
+    const long id = n.at(0).get<long>();
+    const std::string kind = n.at(2).get<std::string>();
+    const std::string name = n.at(3).get<std::string>();
+    const std::string label = n.size() > 4 ? n.at(4).get<std::string>() : name;
+    const bool decorator = kind == "Inverter" || kind == "MaxTries" || kind == "Timeout" ||
+                           kind == "Repeat" || kind == "ForceSuccess" || kind == "ForceFailure";
+    o << "  n" << id << " [label=\"" << dot_escape(label) << "\\n#" << id << "\", shape="
+      << (kind == "Condition" ? "ellipse"
+          : decorator         ? "diamond"
+                              : "box");
+    if (kind == "PpaFallback") o << ", peripheries=2";
+    if (v.newest.count(id) != 0) o << ", penwidth=3, color=\"#1f5fd6\"";
+    o << ", tooltip=\"" << dot_escape(name) << "\"];\n";
+    if (!n.at(1).is_null()) o << "  n" << n.at(1).get<long>() << " -> n" << id << ";\n";
+  }
+  o << "}\n";
+  return o.str();
+}
+
+// A temporary folder, removed with everything in it.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "pabt-replay-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr)
+      throw std::runtime_error("cannot make a temporary folder");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// The <svg> element of Graphviz's output alone (no XML prolog, doctype or comments).
+std::string svg_element(const std::string& document) {
+  const std::size_t begin = document.find("<svg");
+  const std::size_t end = document.rfind("</svg>");
+  if (begin == std::string::npos || end == std::string::npos) return {};
+  std::string clean;
+  for (std::size_t i = begin; i < end + 6;) {
+    if (document.compare(i, 4, "<!--") == 0) {
+      const std::size_t close = document.find("-->", i);
+      i = close == std::string::npos ? end + 6 : close + 3;
+      while (i < end && document[i] == '\n')
+        ++i;
+      continue;
+    }
+    clean.push_back(document[i++]);
+  }
+  return clean;
+}
+
+// One Graphviz run per version (`dot` lays out one graph per output file).
+std::vector<std::string> render_versions(const std::vector<TreeVersion>& versions) {
+  std::vector<std::string> svgs;
+  if (versions.empty()) return svgs;
+  TempDir dir;
+  for (std::size_t i = 0; i < versions.size(); ++i) {
+    const std::filesystem::path dot = dir.path() / ("v" + std::to_string(i) + ".dot");
+    {
+      std::ofstream out(dot);
+      out << version_dot(versions[i], i);
+      if (!out.flush()) throw std::runtime_error(dot.string() + ": cannot write");
+    }
+    if (!render_svg(dot)) throw std::runtime_error("Graphviz 'dot' could not render the trees");
+    std::filesystem::path svg = dot;
+    svg.replace_extension(".svg");
+    svgs.push_back(svg_element(slurp(svg)));
+    if (svgs.back().empty()) throw std::runtime_error(svg.string() + ": not an SVG from Graphviz");
+  }
+  return svgs;
+}
+
+// ---- the timeline ------------------------------------------------------------------------
+
+std::string join(const Json& list, const char* sep = ", ") {
+  std::string out;
+  for (const Json& x : list) {
+    if (!out.empty()) out += sep;
+    out += x.is_string() ? x.get<std::string>() : x.dump();
+  }
+  return out;
+}
+
+std::string str(const Json& j, const char* key) {
+  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string{};
+}
+
+// The entry of a trace line, or null for a line the timeline does not list.
+Json timeline_entry(const Json& j, const std::string& type,
+                    const std::map<long, std::string>& kinds) {
+  Json e{{"t", j.value("t", 0.0)}, {"kind", type}};
+  std::string text;
+  if (type == "action_start") {
+    text = "start " + str(j, "name");
+    e["node"] = j["id"];
+  } else if (type == "action_end") {
+    const bool ok = str(j, "result") == "succeeded" || str(j, "result") == "SUCCESS";
+    e["kind"] = ok ? "success" : "failure";
+    text = str(j, "result") + " " + str(j, "name");
+    if (!str(j, "reason").empty()) text += ": " + str(j, "reason");
+    e["node"] = j["id"];
+  } else if (type == "halt") {
+    text = "halt " + str(j, "name");
+    if (!str(j, "reason").empty()) text += " (" + str(j, "reason") + ")";
+    e["node"] = j["id"];
+    const auto k = kinds.find(j.value("id", -1L));
+    if (k == kinds.end() || k->second != "Action") e["minor"] = true;
+  } else if (type == "expansion") {
+    text = "expanded " + str(j, "condition");
+    if (!str(j, "why").empty()) text += " [" + str(j, "why") + "]";
+    text += " with " + join(j.value("alternatives", Json::array()), " | ");
+    if (j.value("duplicate", false)) text += " (duplicate)";
+    if (j.value("refreshed", false)) text += " (refreshed)";
+    e["node"] = j["subtree"];
+  } else if (type == "conflict") {
+    text = "conflict: " + str(j, "action") + " deletes " + str(j, "deleted") + ", needed by " +
+           str(j, "blocked_by") +
+           (j.value("resolved", false) ? "; resolved by " : "; unresolved, ") +
+           std::to_string(j.value("moves", Json::array()).size()) + " priority move(s)";
+  } else if (type == "resample" || type == "retry") {
+    text = type + " " + str(j, "action") + ": " + str(j, "reason");
+  } else if (type == "unachievable") {
+    text = "unachievable " + str(j, "condition") + ": " + str(j, "reason");
+  } else if (type == "plan") {
+    text = "plan " + j.value("plan", Json(0)).dump() + " (" + j.value("length", Json(0)).dump() +
+           " steps): " + str(j, "reason");
+  } else if (type == "event" || type == "fault") {
+    text = type + " " + str(j, "name") + " (" + str(j, "kind") + "): " + str(j, "description");
+  } else if (type == "end") {
+    text = "end: " + str(j, "outcome");
+  } else {
+    return nullptr;
+  }
+  e["text"] = text;
+  return e;
+}
+
+// ---- the template ------------------------------------------------------------------------
+
+// Replaces each `@NAME@` of the template once, in one pass, so that inlined text (three.js)
+// is never scanned for markers.
+std::string fill_template(std::string_view tpl, const std::map<std::string, std::string>& values) {
+  std::string out;
+  out.reserve(tpl.size());
+  for (const auto& [k, v] : values)
+    out.reserve(out.capacity() + v.size());
+  std::size_t i = 0;
+  while (i < tpl.size()) {
+    const std::size_t at = tpl.find('@', i);
+    if (at == std::string_view::npos) break;
+    const std::size_t close = tpl.find('@', at + 1);
+    if (close == std::string_view::npos) break;
+    const auto v = values.find(std::string(tpl.substr(at + 1, close - at - 1)));
+    if (v == values.end()) {
+      out.append(tpl.substr(i, at + 1 - i));
+      i = at + 1;
+      continue;
+    }
+    out.append(tpl.substr(i, at - i));
+    out.append(v->second);
+    i = close + 1;
+  }
+  out.append(tpl.substr(i));
+  return out;
+}
+
+// JSON inside <script>: "</" would end the element; "<\/" is the same JSON string.
+std::string script_safe(std::string json) {
+  std::string out;
+  out.reserve(json.size());
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    out.push_back(json[i]);
+    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') out.push_back('\\');
+  }
+  return out;
+}
+
+std::string html_escape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      default:
+        out.push_back(c);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::filesystem::path three_dir() {
+  if (const char* d = std::getenv("PABT_THREE_DIR"); d != nullptr && *d != '\0') return d;
+  return "/usr/share/javascript/three";
+}
+
+ThreeJs load_three(const std::filesystem::path& dir) {
+  ThreeJs t;
+  const std::filesystem::path three = dir / "three.min.js";
+  const std::filesystem::path orbit = dir / "examples/js/controls/OrbitControls.js";
+  t.three = slurp(three);
+  if (t.three.empty()) {
+    throw std::runtime_error(three.string() +
+                             ": three.js is missing; the replay page inlines it (install the "
+                             "Debian package libjs-three, or set PABT_THREE_DIR)");
+  }
+  t.orbit_controls = slurp(orbit);
+  if (t.orbit_controls.empty()) {
+    throw std::runtime_error(orbit.string() +
+                             ": three.js's OrbitControls are missing (install libjs-three)");
+  }
+  return t;
+}
+
+std::string replay_page(std::istream& trace, const std::string& trace_name, const ThreeJs& three,
+                        PageStats* stats) {
+  Json meta = Json::object(), scene;
+  Json poses = Json::array(), ticks = Json::array(), timeline = Json::array(),
+       routes = Json::array();
+  std::vector<TreeVersion> versions;
+  std::map<long, std::string> kinds;  // node id -> kind, over every version so far
+  std::optional<long> last_subtree;
+  std::string last_expansion;
+  double last_t = 0.0;
+  std::string text;
+  std::size_t line_no = 0;
+  while (std::getline(trace, text)) {
+    ++line_no;
+    if (text.empty()) continue;
+    Json j;
+    try {
+      j = Json::parse(text);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(trace_name + ":" + std::to_string(line_no) +
+                               ": not a JSON line of a trace (" + e.what() + ")");
+    }
+    if (!j.is_object() || !j.contains("type") || !j["type"].is_string()) {
+      throw std::runtime_error(trace_name + ":" + std::to_string(line_no) +
+                               ": a trace line needs a \"type\"");
+    }
+    const std::string type = j["type"].get<std::string>();
+    if (j.contains("t") && j["t"].is_number()) last_t = j["t"].get<double>();
+    try {
+      if (type == "start") {
+        meta["scenario"] = j.at("scenario");
+        meta["seed"] = j.at("seed");
+        meta["tick_hz"] = j.at("tick_hz");
+      } else if (type == "scene") {
+        j.erase("type");
+        scene = std::move(j);
+      } else if (type == "poses") {
+        j.erase("type");
+        j.erase("joints");  // the page draws the links' poses
+        poses.push_back(std::move(j));
+      } else if (type == "route") {
+        j.erase("type");
+        routes.push_back(std::move(j));
+      } else if (type == "tree") {
+        TreeVersion v;
+        v.t = j.at("t").get<double>();
+        v.nodes = j.at("nodes");
+        v.label = last_expansion;
+        std::map<long, long> parent;
+        for (const Json& n : v.nodes) {
+          kinds[n.at(0).get<long>()] = n.at(2).get<std::string>();
+          if (!n.at(1).is_null()) parent[n.at(0).get<long>()] = n.at(1).get<long>();
+        }
+        if (last_subtree) {
+          for (const Json& n : v.nodes) {
+            for (long id = n.at(0).get<long>();;) {
+              if (id == *last_subtree) {
+                v.newest.insert(n.at(0).get<long>());
+                break;
+              }
+              const auto p = parent.find(id);
+              if (p == parent.end()) break;
+              id = p->second;
+            }
+          }
+        }
+        versions.push_back(std::move(v));
+      } else if (type == "tick") {
+        std::string statuses;
+        for (const Json& n : j.at("nodes")) {
+          if (!statuses.empty()) statuses.push_back(' ');
+          statuses += std::to_string(n.at(0).get<long>()) + n.at(1).get<std::string>();
+        }
+        ticks.push_back(
+            Json::array({j.at("t"), static_cast<long>(versions.size()) - 1, std::move(statuses)}));
+      } else {
+        if (type == "expansion") {
+          last_subtree = j.at("subtree").get<long>();
+          last_expansion = "expanding " + str(j, "condition");
+        }
+        if (type == "end") {
+          meta["outcome"] = j.at("outcome");
+          meta["t_end"] = j.at("t");
+        }
+        if (Json e = timeline_entry(j, type, kinds); !e.is_null()) timeline.push_back(std::move(e));
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(trace_name + ":" + std::to_string(line_no) + ": a " + type +
+                               " line without a field the page needs (" + e.what() + ")");
+    }
+  }
+  if (!meta.contains("scenario")) {
+    throw std::runtime_error(trace_name + ":1: not a pabt trace (no start line)");
+  }
+  if (scene.is_null() || poses.empty()) {
+    throw std::runtime_error(trace_name +
+                             ":1: the trace has no scene and poses (written by an older pabt?); "
+                             "run the scenario again with --trace");
+  }
+  if (!meta.contains("t_end")) {  // a trace cut short: show what it has
+    meta["outcome"] = "unfinished";
+    meta["t_end"] = last_t;
+  }
+  const std::vector<std::string> svgs = render_versions(versions);
+  Json trees = Json::array();
+  for (std::size_t i = 0; i < versions.size(); ++i) {
+    trees.push_back(Json{{"t", versions[i].t},
+                         {"label", versions[i].label},
+                         {"nodes", versions[i].nodes},
+                         {"svg", svgs[i]}});
+  }
+  if (stats != nullptr) {
+    stats->pose_samples = poses.size();
+    stats->ticks = ticks.size();
+    stats->tree_versions = trees.size();
+    stats->timeline_entries = timeline.size();
+  }
+  const std::string title = "pabt replay: " + meta["scenario"].get<std::string>();
+  Json data{{"meta", std::move(meta)},    {"scene", std::move(scene)},
+            {"poses", std::move(poses)},  {"ticks", std::move(ticks)},
+            {"trees", std::move(trees)},  {"timeline", std::move(timeline)},
+            {"routes", std::move(routes)}};
+  std::string page = fill_template(kPageTemplate, {{"TITLE", html_escape(title)},
+                                                   {"REPLAY_CSS", std::string(kReplayCss)},
+                                                   {"THREE_JS", three.three},
+                                                   {"ORBIT_JS", three.orbit_controls},
+                                                   {"DATA", script_safe(data.dump())},
+                                                   {"REPLAY_JS", std::string(kReplayJs)}});
+  if (stats != nullptr) stats->bytes = page.size();
+  return page;
+}
+
+PageStats write_replay_page(const std::filesystem::path& trace, const std::filesystem::path& page,
+                            const ThreeJs& three) {
+  std::ifstream in(trace);
+  if (!in) throw std::runtime_error(trace.string() + ": cannot read the trace");
+  PageStats stats;
+  const std::string html = replay_page(in, trace.string(), three, &stats);
+  if (page.has_parent_path()) std::filesystem::create_directories(page.parent_path());
+  std::ofstream out(page, std::ios::binary);
+  out << html;
+  if (!out.flush()) throw std::runtime_error(page.string() + ": cannot write the page");
+  return stats;
+}
+
+}  // namespace pabt::executive::replay

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <istream>
+#include <string>
+
+namespace pabt::executive::replay {
+
+/// three.js and its orbit controls, as Debian's `libjs-three` installs them.
+struct ThreeJs {
+  std::string three;
+  std::string orbit_controls;
+};
+
+/// Where `load_three` looks: `$PABT_THREE_DIR` when set, else /usr/share/javascript/three.
+std::filesystem::path three_dir();
+/// Reads three.min.js and examples/js/controls/OrbitControls.js from `dir`. Throws
+/// std::runtime_error saying which file is missing and which package installs it.
+ThreeJs load_three(const std::filesystem::path& dir = three_dir());
+
+/// What went into a page.
+struct PageStats {
+  std::size_t bytes = 0;
+  std::size_t pose_samples = 0;
+  std::size_t ticks = 0;
+  std::size_t tree_versions = 0;
+  std::size_t timeline_entries = 0;
+};
+
+/// The replay page of a trace (docs/trace-format.md) as one self-contained HTML document: the
+/// page template, stylesheet and script compiled in from executive/replay/, three.js inlined,
+/// the run's data as JSON, and each version of the tree rendered to SVG by Graphviz (`dot`,
+/// run once for all of them). `trace_name` names the trace in error messages. Throws
+/// std::runtime_error ("TRACE:LINE: message") for a line that is not JSON or a trace without
+/// the scene and poses a page needs, and when Graphviz fails.
+std::string replay_page(std::istream& trace, const std::string& trace_name, const ThreeJs& three,
+                        PageStats* stats = nullptr);
+
+/// Reads `trace` and writes its page to `page` (creating its folder).
+PageStats write_replay_page(const std::filesystem::path& trace, const std::filesystem::path& page,
+                            const ThreeJs& three);
+
+}  // namespace pabt::executive::replay

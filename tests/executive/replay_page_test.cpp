@@ -1,0 +1,153 @@
+// The replay page of a real run: one HTML file with the run's data, three.js inlined, every
+// version of the tree as SVG, and no reference to anything outside the file.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "executive/executive.hpp"
+#include "executive/replay/replay_page.hpp"
+#include "pick_and_place.hpp"
+#include "scenario_test_support.hpp"
+
+namespace pabt::executive::replay {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A stand-in for three.js with a URL in it: the page may carry three's own text as it is.
+ThreeJs fake_three() {
+  return {"/* three.js stand-in, see https://threejs.org */ var THREE = {};",
+          "/* OrbitControls stand-in */ THREE.OrbitControls = function () {};"};
+}
+
+std::string pick_and_place_trace(const testing::TempDir& dir) {
+  RunOptions o;
+  o.trace_file = dir.path() / "trace.jsonl";
+  Executive(testing::pick_and_place(), o).run();
+  return testing::read_text(o.trace_file);
+}
+
+// The page's data, parsed back from its <script type="application/json"> element.
+nlohmann::json page_data(const std::string& page) {
+  const std::string open = "<script id=\"replay-data\" type=\"application/json\">";
+  const std::size_t begin = page.find(open);
+  EXPECT_NE(begin, std::string::npos);
+  const std::size_t end = page.find("</script>", begin);
+  return nlohmann::json::parse(page.substr(begin + open.size(), end - begin - open.size()));
+}
+
+TEST(ReplayPage, HoldsTheRunsDataTheTreesAndThreeJs) {
+  testing::TempDir dir("replay_page");
+  std::istringstream trace(pick_and_place_trace(dir));
+  PageStats stats;
+  const std::string page = replay_page(trace, "trace.jsonl", fake_three(), &stats);
+  EXPECT_THAT(page, ::testing::StartsWith("<!DOCTYPE html>"));
+  EXPECT_THAT(page, HasSubstr("var THREE = {};")) << "three.js inlined";
+  EXPECT_THAT(page, HasSubstr("THREE.OrbitControls = function"));
+  EXPECT_THAT(page, HasSubstr("function showWorld(t)")) << "the page's script";
+  EXPECT_THAT(page, HasSubstr("#timeline li")) << "the page's stylesheet";
+  EXPECT_EQ(page.find("@DATA@"), std::string::npos) << "every marker filled";
+  EXPECT_EQ(stats.bytes, page.size());
+
+  const nlohmann::json data = page_data(page);
+  EXPECT_EQ(data["meta"]["scenario"], "pick_and_place");
+  EXPECT_EQ(data["meta"]["outcome"], "goal reached");
+  EXPECT_EQ(data["scene"]["objects"][0]["name"], "cube");
+  EXPECT_EQ(data["poses"].size(), stats.pose_samples);
+  EXPECT_GT(stats.pose_samples, 10u);
+  EXPECT_EQ(data["ticks"].size(), stats.ticks);
+  ASSERT_EQ(data["trees"].size(), stats.tree_versions);
+  ASSERT_GE(stats.tree_versions, 2u);
+  for (const auto& t : data["trees"]) {
+    const std::string svg = t["svg"];
+    EXPECT_THAT(svg, ::testing::StartsWith("<svg"));
+    for (const auto& n : t["nodes"])
+      EXPECT_THAT(svg, HasSubstr("<title>n" + std::to_string(n[0].get<long>()) + "</title>"));
+  }
+  // The newest subtree is drawn with a blue border; the initial tree has none.
+  EXPECT_THAT(data["trees"][1]["svg"].get<std::string>(), HasSubstr("stroke=\"#1f5fd6\""));
+  EXPECT_THAT(data["trees"][0]["svg"].get<std::string>(),
+              ::testing::Not(HasSubstr("stroke=\"#1f5fd6\"")));
+  // Ticks name their tree version; the timeline has the expansions with their reasons.
+  for (const auto& k : data["ticks"])
+    EXPECT_LT(k[1].get<long>(), static_cast<long>(stats.tree_versions));
+  bool why = false;
+  for (const auto& e : data["timeline"]) {
+    const std::string text = e["text"];
+    if (text.find("expanded in_region(cube, zone) [cube is at (1.200, 0.400, 0.025)]") == 0)
+      why = true;
+  }
+  EXPECT_TRUE(why);
+}
+
+TEST(ReplayPage, ReferencesNothingOutsideTheFile) {
+  testing::TempDir dir("replay_offline");
+  std::istringstream trace(pick_and_place_trace(dir));
+  std::string page = replay_page(trace, "trace.jsonl", fake_three());
+  // Leave out three.js's own text (its comments cite web pages), then look for URLs: only the
+  // XML namespaces of the inlined SVG may remain, which a browser never fetches.
+  for (const std::string& s : {fake_three().three, fake_three().orbit_controls}) {
+    const std::size_t at = page.find(s);
+    ASSERT_NE(at, std::string::npos);
+    page.erase(at, s.size());
+  }
+  const std::regex url(R"(https?://[^"'\s<>)]*)");
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), url); it != std::sregex_iterator();
+       ++it) {
+    EXPECT_THAT(it->str(),
+                ::testing::AnyOf("http://www.w3.org/2000/svg", "http://www.w3.org/1999/xlink"));
+  }
+  EXPECT_EQ(page.find(" src="), std::string::npos) << "no external script or image";
+}
+
+TEST(ReplayPage, TheRealThreeJsIsInlinedWhenInstalled) {
+  ThreeJs three;
+  try {
+    three = load_three();
+  } catch (const std::runtime_error& e) {
+    GTEST_SKIP() << e.what();
+  }
+  EXPECT_THAT(three.three, HasSubstr("REVISION"));
+  EXPECT_THAT(three.orbit_controls, HasSubstr("OrbitControls"));
+  EXPECT_EQ(three.three.find("</script"), std::string::npos) << "safe to inline in <script>";
+}
+
+TEST(ReplayPage, MissingThreeJsSaysWhichPackageInstallsIt) {
+  try {
+    load_three("/nonexistent/three");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/three/three.min.js"));
+    EXPECT_THAT(e.what(), HasSubstr("libjs-three"));
+  }
+}
+
+TEST(ReplayPage, BadTracesAreRefusedWithTheirLine) {
+  const auto error_of = [](const std::string& text) {
+    std::istringstream in(text);
+    try {
+      replay_page(in, "t.jsonl", fake_three());
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(
+      error_of("{\"type\":\"start\",\"scenario\":\"s\",\"seed\":1,\"tick_hz\":10}\nnot json\n"),
+      ::testing::StartsWith("t.jsonl:2: not a JSON line of a trace"));
+  EXPECT_THAT(error_of("{\"type\":\"start\",\"scenario\":\"s\",\"seed\":1,\"tick_hz\":10}\n"),
+              ::testing::StartsWith("t.jsonl:1: the trace has no scene and poses"));
+  EXPECT_THAT(error_of("{\"t\":1}\n"), ::testing::StartsWith("t.jsonl:1: a trace line needs"));
+  EXPECT_THAT(error_of("{\"type\":\"tick\",\"t\":0}\n"),
+              ::testing::StartsWith("t.jsonl:1: a tick line without a field"));
+  EXPECT_THAT(error_of(""), ::testing::StartsWith("t.jsonl:1: not a pabt trace"));
+}
+
+}  // namespace
+}  // namespace pabt::executive::replay
