@@ -25,7 +25,7 @@
   var slider = document.getElementById('slider');
   slider.max = String(Math.max(1, Math.round(tEnd / dt)));
   document.getElementById('title').textContent =
-    meta.scenario + ' (seed ' + meta.seed + ', ' + meta.outcome + ', ' + tEnd.toFixed(1) + ' s)';
+    meta.scenario + ' (seed ' + meta.seed + ', ' + meta.outcome.replace(/_/g, ' ') + ', ' + tEnd.toFixed(1) + ' s)';
   document.title = 'pabt replay: ' + meta.scenario;
 
   // ---- the world -------------------------------------------------------------------------
@@ -44,21 +44,35 @@
   var fmin = scene.floor.min, fmax = scene.floor.max;
   var centre = new THREE.Vector3((fmin[0] + fmax[0]) / 2, (fmin[1] + fmax[1]) / 2, 0);
   var extent = Math.max(fmax[0] - fmin[0], fmax[1] - fmin[1]);
+  // The camera frames what the run uses (furniture, regions, the base's route), not the whole
+  // floor, which may be much larger.
+  var used = new THREE.Box2();
+  scene.furniture.forEach(function (f) {
+    used.expandByPoint(new THREE.Vector2(f.position[0], f.position[1]));
+  });
+  scene.regions.forEach(function (r) {
+    used.expandByPoint(new THREE.Vector2(r.min[0], r.min[1]));
+    used.expandByPoint(new THREE.Vector2(r.max[0], r.max[1]));
+  });
+  poses.forEach(function (p) { used.expandByPoint(new THREE.Vector2(p.base[0], p.base[1])); });
+  var usedSize = used.getSize(new THREE.Vector2());
+  var span = Math.min(extent, Math.max(2, usedSize.x, usedSize.y) + 1);
+  var look = new THREE.Vector3(used.min.x + usedSize.x / 2, used.min.y + usedSize.y / 2, 0);
 
   var perspective = new THREE.PerspectiveCamera(45, 1, 0.02, 200);
   perspective.up.set(0, 0, 1);
-  perspective.position.set(centre.x - 0.2 * extent, centre.y - 0.9 * extent, 0.75 * extent);
+  perspective.position.set(look.x - 0.15 * span, look.y - 1.0 * span, 0.9 * span);
   var top = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.1, 200);
   top.up.set(0, 1, 0);
-  top.position.set(centre.x, centre.y, 50);
-  top.lookAt(centre);
+  top.position.set(look.x, look.y, 50);
+  top.lookAt(look);
   var camera = perspective;
   var controls = new THREE.OrbitControls(perspective, renderer.domElement);
-  controls.target.copy(centre);
+  controls.target.copy(look);
   controls.update();
   var topControls = new THREE.OrbitControls(top, renderer.domElement);
   topControls.enableRotate = false;
-  topControls.target.copy(centre);
+  topControls.target.copy(look);
   topControls.enabled = false;
   controls.addEventListener('change', render);
   topControls.addEventListener('change', render);
@@ -172,7 +186,7 @@
     renderer.setSize(w, h);
     perspective.aspect = w / h;
     perspective.updateProjectionMatrix();
-    var half = extent * 0.55, a = w / h;
+    var half = span * 0.55, a = w / h;
     top.left = -half * a; top.right = half * a; top.top = half; top.bottom = -half;
     top.updateProjectionMatrix();
     render();
