@@ -90,6 +90,7 @@ target_compile_features(pabt_generate PUBLIC cxx_std_20)
 # The command line: pabt run | validate | test | dot | export | batch | summarize | generate.
 add_executable(pabt
   cli/batch_command.cpp
+  cli/batch_pages.cpp
   cli/cli_support.cpp
   cli/generate_command.cpp
   cli/main.cpp

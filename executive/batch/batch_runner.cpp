@@ -110,6 +110,10 @@ ResultLine finish(const Job& job, const Running& r, const ChildExit& exit,
 
 }  // namespace
 
+std::filesystem::path job_trace(const std::filesystem::path& trace_dir, std::size_t job_index) {
+  return trace_dir / ("job-" + std::to_string(job_index) + ".trace.jsonl");
+}
+
 std::string last_line(const std::string& text, std::size_t max_chars) {
   std::size_t end = text.find_last_not_of(" \t\r\n");
   if (end == std::string::npos) return {};
@@ -187,6 +191,9 @@ BatchSummary run_batch(const std::vector<Job>& jobs, const BatchOptions& options
                                        "--report",
                                        report.string()};
       if (job.undisturbed) argv.push_back("--without-disturbances");
+      if (!options.trace_dir.empty()) {
+        argv.insert(argv.end(), {"--trace", job_trace(options.trace_dir, job.index).string()});
+      }
       argv.insert(argv.end(), options.extra_run_args.begin(), options.extra_run_args.end());
       running.push_back(
           {position, std::move(info), ChildProcess(argv, "/dev/null", errors), report, errors});

@@ -27,7 +27,12 @@ struct BatchOptions {
   std::size_t parallel = 1;                 ///< children at once
   double timeout_seconds = 600.0;           ///< wall-time limit of one run; then it is killed
   std::vector<std::string> extra_run_args;  ///< appended to every `pabt run` command line
+  /// When set, every run writes its trace to `job_trace(trace_dir, job)` (for replay pages).
+  std::filesystem::path trace_dir;
 };
+
+/// Where a job's trace goes when `BatchOptions::trace_dir` is set.
+std::filesystem::path job_trace(const std::filesystem::path& trace_dir, std::size_t job_index);
 
 /// Counts for a progress display.
 struct BatchProgress {

@@ -6,6 +6,7 @@
 #include "executive/batch/batch_runner.hpp"
 #include "executive/batch/child_process.hpp"
 #include "executive/batch/progress_display.hpp"
+#include "executive/cli/batch_pages.hpp"
 #include "executive/cli/commands.hpp"
 
 namespace pabt::cli {
@@ -24,6 +25,7 @@ struct BatchArgs {
   double timeout = 600.0;
   std::optional<double> max_sim_time;
   std::string program;
+  std::string html_dir;
   bool quiet = false;
   bool without_disturbances = false;
 };
@@ -78,12 +80,15 @@ int run_batch_command(const BatchArgs& a) {
   if (a.max_sim_time) {
     options.extra_run_args = {"--max-sim-time", std::to_string(*a.max_sim_time)};
   }
+  FailedRunPages pages(a.html_dir);
+  options.trace_dir = pages.trace_dir();
   batch::ProgressDisplay progress(stderr, batch::ProgressDisplay::mode_for(stderr, a.quiet));
   batch::BatchCallbacks callbacks;
   callbacks.describe = describe;
   callbacks.on_result = [&](const batch::ResultLine& line) {
     *out << batch::to_json_line(line) << "\n";
     out->flush();  // a cluster job killed at its time limit keeps what it finished
+    pages.on_result(line);
   };
   callbacks.on_progress = [&](const batch::BatchProgress& p) { progress.update(p); };
   const batch::BatchSummary s = batch::run_batch(jobs, options, callbacks);
@@ -92,6 +97,10 @@ int run_batch_command(const BatchArgs& a) {
     std::cerr << "batch: " << s.runs << " of " << jobs.size() << " runs written to " << a.out;
     if (s.failed > 0) std::cerr << ", " << s.failed << " failed (see their \"error\")";
     std::cerr << "\n";
+    if (!a.html_dir.empty()) {
+      std::cerr << "batch: " << pages.pages()
+                << " replay page(s) of runs that missed their goal in " << a.html_dir << "/\n";
+    }
   }
   if (s.interrupted) {
     std::cerr << "pabt batch: interrupted; the results of the finished runs are kept\n";
@@ -127,6 +136,8 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-sim-time", a->max_sim_time,
                   "Simulated-time limit of every run (overrides the scenarios')")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--html-dir", a->html_dir,
+                  "Write a replay page (see pabt replay) for every run that missed its goal here");
   cmd->add_option("--program", a->program,
                   "The pabt executable that runs each job (default: this one)");
   cmd->add_flag("--without-disturbances", a->without_disturbances,

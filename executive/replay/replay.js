@@ -5,6 +5,7 @@
 (function () {
   'use strict';
 
+  var scriptStartMs = Math.round(performance.now());  // three.js and the data parsed by now
   var errors = [];
   window.addEventListener('error', function (e) { errors.push(String(e.message || e)); });
   var consoleError = console.error.bind(console);
@@ -319,7 +320,7 @@
     });
     if (k >= 0) {
       var running = treeBox.querySelector('g.running-action');
-      if (running && playing) running.scrollIntoView({ block: 'nearest', inline: 'nearest' });
+      if (running) running.scrollIntoView({ block: 'nearest', inline: 'nearest' });
     }
   }
 
@@ -382,7 +383,7 @@
     currentItem = li;
     if (li) {
       li.classList.add('current');
-      if (playing) li.scrollIntoView({ block: 'nearest' });
+      li.scrollIntoView({ block: 'nearest' });
     }
   }
 
@@ -429,6 +430,7 @@
 
   resize();
   setTime(0);
+  var loadedMs = Math.round(performance.now());  // since navigation started: the load time
 
   // ---- self-test (page.html#selftest): what the browser test checks --------------------
 
@@ -444,7 +446,8 @@
     }).join(',');
   }
   function selftest() {
-    var r = { errors: [], webgl: !!renderer.getContext() };
+    var r = { errors: [], webgl: !!renderer.getContext(), load_ms: loadedMs,
+              script_start_ms: scriptStartMs };
     try {
       setTime(0);
       var robot0 = robotSignature();

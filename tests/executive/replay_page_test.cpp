@@ -57,7 +57,7 @@ TEST(ReplayPage, HoldsTheRunsDataTheTreesAndThreeJs) {
 
   const nlohmann::json data = page_data(page);
   EXPECT_EQ(data["meta"]["scenario"], "pick_and_place");
-  EXPECT_EQ(data["meta"]["outcome"], "goal reached");
+  EXPECT_EQ(data["meta"]["outcome"], "goal_reached");
   EXPECT_EQ(data["scene"]["objects"][0]["name"], "cube");
   EXPECT_EQ(data["poses"].size(), stats.pose_samples);
   EXPECT_GT(stats.pose_samples, 10u);
@@ -97,7 +97,7 @@ TEST(ReplayPage, ReferencesNothingOutsideTheFile) {
     ASSERT_NE(at, std::string::npos);
     page.erase(at, s.size());
   }
-  const std::regex url(R"(https?://[^"'\s<>)]*)");
+  const std::regex url(R"(https?://[^"'\\\s<>)]*)");
   for (auto it = std::sregex_iterator(page.begin(), page.end(), url); it != std::sregex_iterator();
        ++it) {
     EXPECT_THAT(it->str(),

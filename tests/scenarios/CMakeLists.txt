@@ -18,3 +18,9 @@ add_test(NAME cli.batch
   COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/batch -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_cli_test.cmake)
 set_tests_properties(cli.batch PROPERTIES LABELS scenario TIMEOUT 300)
+
+# The replay page from the command line: run --html, replay, batch --html-dir (about 10 s).
+add_test(NAME cli.replay
+  COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/replay -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_cli_test.cmake)
+set_tests_properties(cli.replay PROPERTIES LABELS scenario TIMEOUT 300)
