@@ -234,6 +234,7 @@ void WorldRecorder::on_halt(const bt::Node& node) {
 }
 
 void WorldRecorder::on_action_start(const bt::Action& action) {
+  if (!trace_.enabled()) return;
   forced_ = true;
   if (auto place = drive_place(action)) started_drives_.push_back(*place);
 }

@@ -185,8 +185,8 @@ Json timeline_entry(const Json& j, const std::string& type,
     if (j.value("refreshed", false)) text += " (refreshed)";
     e["node"] = j["subtree"];
   } else if (type == "conflict") {
-    text = "conflict: " + str(j, "action") + " deletes " + str(j, "deleted") + ", needed by " +
-           str(j, "blocked_by") +
+    text = "conflict: " + str(j, "action") + " deletes " + str(j, "deleted") + ", needed by #" +
+           j.value("blocked_by", Json(0)).dump() +
            (j.value("resolved", false) ? "; resolved by " : "; unresolved, ") +
            std::to_string(j.value("moves", Json::array()).size()) + " priority move(s)";
   } else if (type == "resample" || type == "retry") {

@@ -17,6 +17,7 @@ pabt_add_unit_tests(pabt_executive_tests LAYER executive
     executive_run_test.cpp
     expectations_test.cpp
     replan_executive_test.cpp
+    trace_schema_test.cpp
     world_recorder_test.cpp
   LIBS pabt_executive nlohmann_json::nlohmann_json)
 

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "executive/executive.hpp"
-#include "pick_and_place.hpp"
+#include "run_test_scenarios.hpp"
 
 namespace pabt::executive {
 namespace {

@@ -9,6 +9,7 @@
 #include "executive/executive.hpp"
 #include "executive/scenario_loader.hpp"
 #include "planner/manipulation/manipulation_domain.hpp"
+#include "run_test_scenarios.hpp"
 #include "scenario_test_support.hpp"
 #include "world/robot_model.hpp"
 
@@ -18,21 +19,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-// A shipped scenario, loaded with the options the command line passes (cli_support.cpp).
-Scenario shipped(const std::string& name) {
-  LoadOptions options;
-  for (const auto& p : planner::manipulation::manipulation_vocabulary())
-    options.predicates.push_back({p.name, p.param_types});
-  options.arm_names = [](const std::filesystem::path& urdf) {
-    const world::RobotModel robot = world::RobotModel::load(urdf);
-    std::vector<std::string> names;
-    for (const auto& arm : robot.arms())
-      names.push_back(arm.name);
-    return names;
-  };
-  return load_scenario(std::filesystem::path(PABT_SOURCE_DIR) / "scenarios" / (name + ".yaml"),
-                       options);
-}
+using testing::shipped;
 
 RunReport run(const Scenario& s, ExecutiveKind kind, const std::filesystem::path& trace = {}) {
   RunOptions options;

@@ -12,7 +12,7 @@
 
 #include "executive/executive.hpp"
 #include "executive/replay/replay_page.hpp"
-#include "pick_and_place.hpp"
+#include "run_test_scenarios.hpp"
 #include "scenario_test_support.hpp"
 
 namespace pabt::executive::replay {

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "executive/executive.hpp"
-#include "pick_and_place.hpp"
+#include "run_test_scenarios.hpp"
 #include "scenario_test_support.hpp"
 
 namespace pabt::executive {
