@@ -23,7 +23,7 @@ const char* letter(bt::Status s) {
 }
 
 Json event(const char* type, double t) {
-  return Json{{"type", type}, {"t", t}};
+  return Json{{"type", type}, {"t", TraceWriter::time(t)}};
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -40,6 +41,10 @@ namespace pabt::executive {
 // clang-format on
 class TraceWriter {
  public:
+  /// A time as the trace writes it: rounded to the microsecond, finer than any step of the
+  /// world, so that 102.9 reads 102.9 and not 102.89999999999999.
+  static double time(double t) { return std::round(t * 1e6) / 1e6 + 0.0; }
+
   /// An empty path writes nothing (every call is then cheap).
   explicit TraceWriter(const std::filesystem::path& path);
   bool enabled() const { return out_ != nullptr; }

@@ -157,7 +157,7 @@ Json tree_json(const bt::Tree& tree, double t) {
           nodes.push_back(std::move(row));
         });
   }
-  return Json{{"type", "tree"}, {"t", t}, {"nodes", std::move(nodes)}};
+  return Json{{"type", "tree"}, {"t", TraceWriter::time(t)}, {"nodes", std::move(nodes)}};
 }
 
 // The place a drive goes to: the last argument of MoveTo(arm, place) or GoTo(place).
@@ -215,8 +215,9 @@ void WorldRecorder::end_tick() {
     Json path = Json::array();
     for (const world::Pose2& p : r->path)
       path.push_back(Json::array({mm(p.x), mm(p.y), rounded(p.theta, 1e3)}));
-    trace_.raw(
-        Json{{"type", "route"}, {"t", sim_.time()}, {"place", place}, {"path", path}}.dump());
+    trace_.raw(Json{
+        {"type", "route"}, {"t", TraceWriter::time(sim_.time())}, {"place", place}, {"path", path}}
+                   .dump());
   }
   started_drives_.clear();
   const double t = sim_.time();
@@ -252,7 +253,7 @@ void WorldRecorder::sample() {
   if (last_sample_t_ && *last_sample_t_ == t) return;
   last_sample_t_ = t;
   const world::RobotModel& robot = sim_.robot();
-  Json j{{"type", "poses"}, {"t", t}};
+  Json j{{"type", "poses"}, {"t", TraceWriter::time(t)}};
   const world::Pose2 b = sim_.base_pose();
   j["base"] = Json::array({mm(b.x), mm(b.y), rounded(b.theta, 1e3)});
   Json joints = Json::array();
