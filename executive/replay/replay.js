@@ -428,7 +428,9 @@
     }
   });
 
+  var builtMs = Math.round(performance.now());
   resize();
+  var renderedMs = Math.round(performance.now());
   setTime(0);
   var loadedMs = Math.round(performance.now());  // since navigation started: the load time
 
@@ -447,7 +449,7 @@
   }
   function selftest() {
     var r = { errors: [], webgl: !!renderer.getContext(), load_ms: loadedMs,
-              script_start_ms: scriptStartMs };
+              script_start_ms: scriptStartMs, built_ms: builtMs, first_render_ms: renderedMs };
     try {
       setTime(0);
       var robot0 = robotSignature();
