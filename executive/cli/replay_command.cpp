@@ -9,7 +9,9 @@ void print_page_written(const std::filesystem::path& page, const executive::repl
                         std::ostream& out) {
   out << "  replay page: " << page.string() << " (" << (s.bytes + 512) / 1024
       << " KiB: " << s.pose_samples << " pose samples, " << s.ticks << " ticks, " << s.tree_versions
-      << " tree versions, " << s.timeline_entries << " timeline entries)\n";
+      << " tree versions";
+  if (s.tree_versions_drawn < s.tree_versions) out << " (" << s.tree_versions_drawn << " drawn)";
+  out << ", " << s.timeline_entries << " timeline entries)\n";
 }
 
 void add_replay_command(CLI::App& app, int& exit_code) {

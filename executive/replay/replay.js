@@ -17,6 +17,19 @@
   var DATA = JSON.parse(document.getElementById('replay-data').textContent);
   var meta = DATA.meta, scene = DATA.scene, poses = DATA.poses, ticks = DATA.ticks;
   var trees = DATA.trees, timeline = DATA.timeline, routes = DATA.routes;
+  var nodeTable = DATA.nodes;  // id -> [kind, name]
+  // Samples list only the objects that changed since the one before (and those that left):
+  // rebuild each sample's full set once, sharing the unchanged rows.
+  (function fullObjectRows() {
+    var rows = {};
+    poses.forEach(function (p) {
+      var next = Object.assign({}, rows);
+      (p.gone || []).forEach(function (name) { delete next[name]; });
+      p.objects.forEach(function (r) { next[r[0]] = r.slice(1); });
+      p.rows = next;
+      rows = next;
+    });
+  })();
   var tEnd = meta.t_end;
   var dt = 1 / meta.tick_hz;
   var STATUS_FILL = { S: '#82e0aa', F: '#f1948a', R: '#f7dc6f' };
@@ -222,18 +235,13 @@
     qb.set(b[3], b[4], b[5], b[6]);
     o.quaternion.copy(qa).slerp(qb, f);
   }
-  function objectRows(p) {
-    var rows = {};
-    p.objects.forEach(function (r) { rows[r[0]] = r.slice(1); });
-    return rows;
-  }
 
   function showWorld(t) {
     var i = Math.max(0, indexAt(poses, t, sampleT));
     var a = poses[i], b = poses[Math.min(i + 1, poses.length - 1)];
     var f = b.t > a.t ? Math.min(1, Math.max(0, (t - a.t) / (b.t - a.t))) : 0;
     links.forEach(function (g, k) { lerpPose(g, a.links[k], b.links[k], f); });
-    var ra = objectRows(a), rb = objectRows(b), held = {};
+    var ra = a.rows, rb = b.rows, held = {};
     Object.keys(a.held).forEach(function (arm) { held[a.held[arm]] = arm; });
     Object.keys(objects).forEach(function (name) {
       var mesh = objects[name];
@@ -266,7 +274,8 @@
   // ---- the tree --------------------------------------------------------------------------
 
   var treeBox = document.getElementById('tree');
-  var shownTree = -1, nodeShapes = {}, nodeKinds = {}, parsedStatuses = {};
+  var shownTree = -1, shownSvg = -1, nodeShapes = {}, parsedStatuses = {};
+  function kindOf(id) { return nodeTable[id] ? nodeTable[id][0] : ''; }
   function statusesOf(k) {  // tick k's "12S 13F" as {12: 'S', 13: 'F'}
     if (parsedStatuses[k]) return parsedStatuses[k];
     var out = {};
@@ -276,14 +285,21 @@
     parsedStatuses[k] = out;
     return out;
   }
+  var drawnVersions = trees.filter(function (t) { return t.svg !== undefined; }).length;
   function showTreeVersion(v) {
     if (v === shownTree) return;
     shownTree = v;
+    if (v < 0) { treeBox.innerHTML = ''; nodeShapes = {}; shownSvg = -1; return; }
+    var w = trees[v].show;
+    document.getElementById('tree-title').textContent =
+      'Tree at ' + trees[v].t.toFixed(2) + ' s (' + trees[v].count + ' nodes' +
+      (trees[v].label ? ', after ' + trees[v].label : '') + ')' +
+      (w !== v ? ' drawn as of ' + trees[w].t.toFixed(2) + ' s (' + drawnVersions + ' of ' +
+                 trees.length + ' versions drawn, to keep the page small)' : '');
+    if (w === shownSvg) return;
+    shownSvg = w;
     nodeShapes = {};
-    nodeKinds = {};
-    treeBox.innerHTML = v < 0 ? '' : trees[v].svg;
-    if (v < 0) return;
-    trees[v].nodes.forEach(function (n) { nodeKinds[n[0]] = n[2]; });
+    treeBox.innerHTML = trees[w].svg;
     treeBox.querySelectorAll('g.node').forEach(function (g) {
       var id = g.querySelector('title').textContent.replace(/^n/, '');
       var shapes = Array.prototype.filter.call(g.querySelectorAll('polygon, ellipse, path'),
@@ -291,15 +307,12 @@
       nodeShapes[id] = { g: g, shapes: shapes };
       g.addEventListener('click', function () { showHistory(id); });
     });
-    document.getElementById('tree-title').textContent =
-      'Tree at ' + trees[v].t.toFixed(2) + ' s (' + trees[v].nodes.length + ' nodes' +
-      (trees[v].label ? ', after ' + trees[v].label : '') + ')';
   }
   function showTick(k) {
     showTreeVersion(k < 0 ? (trees.length ? 0 : -1) : ticks[k][1]);
     var st = k < 0 ? {} : statusesOf(k);
     Object.keys(nodeShapes).forEach(function (id) {
-      var s = st[id], running = s === 'R' && nodeKinds[id] === 'Action';
+      var s = st[id], running = s === 'R' && kindOf(id) === 'Action';
       nodeShapes[id].shapes.forEach(function (shape) {
         shape.setAttribute('fill', s ? STATUS_FILL[s] : IDLE_FILL);
       });
@@ -326,11 +339,7 @@
 
   function showHistory(id) {
     var box = document.getElementById('node-history');
-    var name = '#' + id;
-    for (var v = trees.length - 1; v >= 0; --v) {
-      var row = trees[v].nodes.find(function (n) { return String(n[0]) === id; });
-      if (row) { name = row[3] + ' #' + id; break; }
-    }
+    var name = (nodeTable[id] ? nodeTable[id][1] + ' ' : '') + '#' + id;
     var spans = [], last = null;
     for (var k = 0; k < ticks.length && spans.length < 300; ++k) {
       var s = statusesOf(k)[id] || null;

@@ -1,5 +1,6 @@
 #include "executive/replay/replay_page.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -74,7 +75,7 @@ std::string version_dot(const TreeVersion& v, std::size_t index) {
                               : "box");
     if (kind == "PpaFallback") o << ", peripheries=2";
     if (v.newest.count(id) != 0) o << ", penwidth=3, color=\"#1f5fd6\"";
-    o << ", tooltip=\"" << dot_escape(name) << "\"];\n";
+    o << "];\n";
     if (!n.at(1).is_null()) o << "  n" << n.at(1).get<long>() << " -> n" << id << ";\n";
   }
   o << "}\n";
@@ -121,12 +122,38 @@ std::string svg_element(const std::string& document) {
   return clean;
 }
 
-// One Graphviz run per version (`dot` lays out one graph per output file).
-std::vector<std::string> render_versions(const std::vector<TreeVersion>& versions) {
-  std::vector<std::string> svgs;
+// Roughly what one node costs in Graphviz's SVG (bytes), and what the page spends on trees at
+// most: a long run grows hundreds of versions of a tree of a thousand nodes, which would make
+// the page hundreds of megabytes.
+constexpr std::size_t kSvgBytesPerNode = 550;
+constexpr std::size_t kSvgBudget = 3'000'000;
+
+// Which versions get an SVG: all when they fit in the budget; else every k-th counting back
+// from the last (the grown tree), and the first. A version without one is shown as the next
+// drawn version after it, which holds its nodes unless a later edit removed them.
+std::vector<bool> versions_to_draw(const std::vector<TreeVersion>& versions) {
+  std::size_t cost = 0;
+  for (const TreeVersion& v : versions)
+    cost += v.nodes.size() * kSvgBytesPerNode;
+  const std::size_t n = versions.size();
+  std::vector<bool> draw(n, cost <= kSvgBudget);
+  if (cost <= kSvgBudget || n == 0) return draw;
+  const std::size_t stride = (cost + kSvgBudget - 1) / kSvgBudget;
+  for (std::size_t back = 0; back < n; back += stride)
+    draw[n - 1 - back] = true;
+  draw[0] = true;
+  return draw;
+}
+
+// One Graphviz run per drawn version (`dot` lays out one graph per output file); an empty
+// string for the others.
+std::vector<std::string> render_versions(const std::vector<TreeVersion>& versions,
+                                         const std::vector<bool>& draw) {
+  std::vector<std::string> svgs(versions.size());
   if (versions.empty()) return svgs;
   TempDir dir;
   for (std::size_t i = 0; i < versions.size(); ++i) {
+    if (!draw[i]) continue;
     const std::filesystem::path dot = dir.path() / ("v" + std::to_string(i) + ".dot");
     {
       std::ofstream out(dot);
@@ -136,8 +163,8 @@ std::vector<std::string> render_versions(const std::vector<TreeVersion>& version
     if (!render_svg(dot)) throw std::runtime_error("Graphviz 'dot' could not render the trees");
     std::filesystem::path svg = dot;
     svg.replace_extension(".svg");
-    svgs.push_back(svg_element(slurp(svg)));
-    if (svgs.back().empty()) throw std::runtime_error(svg.string() + ": not an SVG from Graphviz");
+    svgs[i] = svg_element(slurp(svg));
+    if (svgs[i].empty()) throw std::runtime_error(svg.string() + ": not an SVG from Graphviz");
   }
   return svgs;
 }
@@ -298,7 +325,9 @@ std::string replay_page(std::istream& trace, const std::string& trace_name, cons
   Json poses = Json::array(), ticks = Json::array(), timeline = Json::array(),
        routes = Json::array();
   std::vector<TreeVersion> versions;
-  std::map<long, std::string> kinds;  // node id -> kind, over every version so far
+  std::map<long, std::string> kinds;      // node id -> kind, over every version so far
+  Json node_table = Json::object();       // node id -> [kind, name], the latest of each id
+  std::map<std::string, Json> last_rows;  // object -> its row in the last pose sample
   std::optional<long> last_subtree;
   std::string last_expansion;
   double last_t = 0.0;
@@ -331,6 +360,22 @@ std::string replay_page(std::istream& trace, const std::string& trace_name, cons
       } else if (type == "poses") {
         j.erase("type");
         j.erase("joints");  // the page draws the links' poses
+        // Objects only when they changed since the last sample, and those that left the
+        // world: most objects stand still most of the time.
+        std::map<std::string, Json> rows;
+        for (const Json& r : j.at("objects"))
+          rows.emplace(r.at(0).get<std::string>(), r);
+        Json changed = Json::array(), gone = Json::array();
+        for (auto& [name, row] : rows) {
+          const auto last = last_rows.find(name);
+          if (last == last_rows.end() || last->second != row) changed.push_back(row);
+        }
+        for (const auto& [name, row] : last_rows) {
+          if (rows.count(name) == 0) gone.push_back(name);
+        }
+        last_rows = std::move(rows);
+        j["objects"] = std::move(changed);
+        if (!gone.empty()) j["gone"] = std::move(gone);
         poses.push_back(std::move(j));
       } else if (type == "route") {
         j.erase("type");
@@ -343,6 +388,7 @@ std::string replay_page(std::istream& trace, const std::string& trace_name, cons
         std::map<long, long> parent;
         for (const Json& n : v.nodes) {
           kinds[n.at(0).get<long>()] = n.at(2).get<std::string>();
+          node_table[std::to_string(n.at(0).get<long>())] = Json::array({n.at(2), n.at(3)});
           if (!n.at(1).is_null()) parent[n.at(0).get<long>()] = n.at(1).get<long>();
         }
         if (last_subtree) {
@@ -395,25 +441,36 @@ std::string replay_page(std::istream& trace, const std::string& trace_name, cons
     meta["outcome"] = "unfinished";
     meta["t_end"] = last_t;
   }
-  const std::vector<std::string> svgs = render_versions(versions);
+  const std::vector<bool> draw = versions_to_draw(versions);
+  const std::vector<std::string> svgs = render_versions(versions, draw);
   Json trees = Json::array();
+  std::size_t shown = versions.size();  // the next drawn version, counting down
+  std::vector<std::size_t> show(versions.size());
+  for (std::size_t i = versions.size(); i-- > 0;) {
+    if (draw[i]) shown = i;
+    show[i] = shown;
+  }
   for (std::size_t i = 0; i < versions.size(); ++i) {
-    trees.push_back(Json{{"t", versions[i].t},
-                         {"label", versions[i].label},
-                         {"nodes", versions[i].nodes},
-                         {"svg", svgs[i]}});
+    Json v{{"t", versions[i].t},
+           {"label", versions[i].label},
+           {"count", versions[i].nodes.size()},
+           {"show", show[i]}};
+    if (draw[i]) v["svg"] = svgs[i];
+    trees.push_back(std::move(v));
   }
   if (stats != nullptr) {
     stats->pose_samples = poses.size();
     stats->ticks = ticks.size();
     stats->tree_versions = trees.size();
+    stats->tree_versions_drawn =
+        static_cast<std::size_t>(std::count(draw.begin(), draw.end(), true));
     stats->timeline_entries = timeline.size();
   }
   const std::string title = "pabt replay: " + meta["scenario"].get<std::string>();
-  Json data{{"meta", std::move(meta)},    {"scene", std::move(scene)},
-            {"poses", std::move(poses)},  {"ticks", std::move(ticks)},
-            {"trees", std::move(trees)},  {"timeline", std::move(timeline)},
-            {"routes", std::move(routes)}};
+  Json data{{"meta", std::move(meta)},         {"scene", std::move(scene)},
+            {"nodes", std::move(node_table)},  {"poses", std::move(poses)},
+            {"ticks", std::move(ticks)},       {"trees", std::move(trees)},
+            {"timeline", std::move(timeline)}, {"routes", std::move(routes)}};
   std::string page = fill_template(kPageTemplate, {{"TITLE", html_escape(title)},
                                                    {"REPLAY_CSS", std::string(kReplayCss)},
                                                    {"THREE_JS", three.three},

@@ -25,6 +25,7 @@ struct PageStats {
   std::size_t pose_samples = 0;
   std::size_t ticks = 0;
   std::size_t tree_versions = 0;
+  std::size_t tree_versions_drawn = 0;  ///< with an SVG (all, unless they exceed the budget)
   std::size_t timeline_entries = 0;
 };
 

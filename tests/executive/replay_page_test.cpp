@@ -64,12 +64,24 @@ TEST(ReplayPage, HoldsTheRunsDataTheTreesAndThreeJs) {
   EXPECT_EQ(data["ticks"].size(), stats.ticks);
   ASSERT_EQ(data["trees"].size(), stats.tree_versions);
   ASSERT_GE(stats.tree_versions, 2u);
+  EXPECT_EQ(stats.tree_versions_drawn, stats.tree_versions) << "a small run: every version";
   for (const auto& t : data["trees"]) {
     const std::string svg = t["svg"];
     EXPECT_THAT(svg, ::testing::StartsWith("<svg"));
-    for (const auto& n : t["nodes"])
-      EXPECT_THAT(svg, HasSubstr("<title>n" + std::to_string(n[0].get<long>()) + "</title>"));
+    std::size_t drawn = 0;
+    for (std::size_t at = svg.find("class=\"node\""); at != std::string::npos;
+         at = svg.find("class=\"node\"", at + 1))
+      ++drawn;
+    EXPECT_EQ(t["count"].get<std::size_t>(), drawn) << "one drawn node per node of the version";
   }
+  for (const auto& [id, row] : data["nodes"].items())
+    EXPECT_EQ(row.size(), 2u) << "kind and name of #" << id;
+  // Pose samples list only the objects that moved: the cube at the start, and while carried.
+  EXPECT_EQ(data["poses"][0]["objects"].size(), 1u);
+  std::size_t still = 0;
+  for (const auto& p : data["poses"])
+    still += p["objects"].empty() ? 1 : 0;
+  EXPECT_GT(still, 0u) << "samples where the cube stood still list no object";
   // The newest subtree is drawn with a blue border; the initial tree has none.
   EXPECT_THAT(data["trees"][1]["svg"].get<std::string>(), HasSubstr("stroke=\"#1f5fd6\""));
   EXPECT_THAT(data["trees"][0]["svg"].get<std::string>(),
