@@ -114,6 +114,24 @@ void write_dot(const Tree& tree, std::ostream& out, const DotOptions& options) {
         out << "  n" << n.id() << " -> n" << c->id() << ";\n";
     });
   }
+  if (options.legend) {
+    // Names that no tree node has (those are `n<id>`), chained invisibly so that they stack.
+    out << "  subgraph cluster_legend {\n"
+        << "    label=\"legend\"; style=dashed; fontsize=10; margin=6;\n"
+        << "    node [shape=box, fontsize=9, margin=\"0.05,0.02\", width=0, height=0];\n";
+    const std::pair<const char*, Status> entries[] = {{"RUNNING", Status::Running},
+                                                      {"SUCCESS", Status::Success},
+                                                      {"FAILURE", Status::Failure},
+                                                      {"IDLE (not ticked)", Status::Idle}};
+    int i = 0;
+    for (const auto& [text, status] : entries) {
+      out << "    legend" << i++ << " [label=\"" << text << "\", fillcolor=\""
+          << fill_colour(status) << "\"];\n";
+    }
+    out << "    legend" << i << " [label=\"PPA fallback\", peripheries=2, fillcolor=\"#ffffff\"];\n"
+        << "    legend0 -> legend1 -> legend2 -> legend3 -> legend4 [style=invis];\n"
+        << "  }\n";
+  }
   out << "}\n";
 }
 

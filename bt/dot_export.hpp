@@ -17,6 +17,9 @@ struct DotOptions {
   std::string title;
   /// Show each node's id ("#12") under its label.
   bool show_ids = true;
+  /// Add a legend of the fill colours and the PPA fallback's double border (a dashed box of
+  /// sample nodes beside the tree), for snapshots read without this page of documentation.
+  bool legend = false;
 };
 
 /// Writes the attached tree as Graphviz DOT, in the thesis' notation: boxes labelled "→"

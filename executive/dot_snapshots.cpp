@@ -39,7 +39,7 @@ std::filesystem::path DotSnapshots::write(const bt::Tree& tree, const std::strin
   name << std::setw(3) << std::setfill('0') << ++count_ << "-" << file_safe(label) << ".dot";
   const std::filesystem::path path = dir_ / name.str();
   std::ofstream out(path);
-  bt::write_dot(tree, out, {.graph_name = label, .title = title, .show_ids = true});
+  bt::write_dot(tree, out, {.graph_name = label, .title = title, .show_ids = true, .legend = true});
   out.close();
   if (svg_) render_svg(path);
   return path;

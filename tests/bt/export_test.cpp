@@ -21,6 +21,7 @@ namespace pabt::bt {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // A tree with every kind, in a shape a planner could have grown.
 void build_every_kind(Tree& tree) {
@@ -83,6 +84,18 @@ TEST(Export, DotColoursByLastStatus) {
   EXPECT_THAT(to_dot(tree), HasSubstr("fillcolor=\"#ffffff\""));  // idle before any tick
   tree.tick();
   EXPECT_THAT(to_dot(tree), HasSubstr("fillcolor=\"#f1948a\""));  // failure
+}
+
+TEST(Export, DotLegendOnlyWhenAsked) {
+  Tree tree;
+  tree.set_root(tree.condition("Fails", [] { return false; }));
+  EXPECT_THAT(to_dot(tree), Not(HasSubstr("legend")));
+  DotOptions with_legend;
+  with_legend.legend = true;
+  const std::string dot = to_dot(tree, with_legend);
+  EXPECT_THAT(dot, HasSubstr("subgraph cluster_legend"));
+  for (const char* entry : {"RUNNING", "SUCCESS", "FAILURE", "IDLE (not ticked)", "PPA fallback"})
+    EXPECT_THAT(dot, HasSubstr(entry));
 }
 
 TEST(Export, XmlMatchesGolden) {
