@@ -442,6 +442,7 @@
   var renderedMs = Math.round(performance.now());
   setTime(0);
   var loadedMs = Math.round(performance.now());  // since navigation started: the load time
+  document.body.setAttribute('data-loaded-ms', String(loadedMs));
 
   // ---- self-test (page.html#selftest): what the browser test checks --------------------
 
