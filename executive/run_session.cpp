@@ -41,7 +41,9 @@ RunSession::RunSession(const Scenario& s, RunOptions o)
       trace(options.trace_file),
       snapshots(options.dot_dir, options.svg),
       recorder(report, trace, [this] { return sim.time(); }),
-      progress([this] { return sim.time(); }) {
+      progress([this] { return sim.time(); }),
+      world_recorder(trace, sim, ctx, tree, options.trace_poses_hz) {
+  trace.set_explainer([this](const planner::Literal& l) { return why_false(l, sim, ctx); });
   report.scenario = s.name;
   report.file = s.file;
   report.seed = s.seed;
@@ -62,6 +64,7 @@ void RunSession::start(Strategy& strategy) {
   }
   tree.add_observer(recorder);
   tree.add_observer(progress);
+  tree.add_observer(world_recorder);
 }
 
 bool RunSession::has_tag(const std::string& object, const std::string& tag) const {
@@ -86,6 +89,7 @@ void RunSession::on_world_report(const world::Report& r) {
   report.world_events.push_back(r);
   trace.world_event(r);
   progress.note_world_event();
+  world_recorder.world_report();
   if (r.kind != "AddObject") return;
   for (const auto& e : scenario.world.events) {
     if (e.name != r.name || e.kind != world::EventSpec::Kind::AddObject) continue;
@@ -121,9 +125,11 @@ std::optional<planner::Literal> RunSession::first_unmet_goal() {
 }
 
 bt::Status RunSession::tick() {
+  world_recorder.before_tick();
   const bt::Status s = tree.tick();
   ++report.ticks;
   recorder.end_tick(tree.tick_count(), s);
+  world_recorder.end_tick();
   return s;
 }
 
@@ -155,6 +161,7 @@ RunReport RunSession::run() {
   check_run_is_bounded(scenario, max_time);
   RunWatchdog watchdog(scenario, options.watchdog);
   trace.start(scenario.name, scenario.seed, scenario.limits.tick_hz);
+  world_recorder.start(scenario);
   snapshot("initial", scenario.name + ": initial tree");
   std::optional<Outcome> outcome;
   // Planning CPU so far: the planner's, and what actions spent on motion queries when they
@@ -229,6 +236,7 @@ RunReport RunSession::run() {
   // time; what actions did when they started (re-planned routes, arm paths) is added here.
   report.action_motion_cpu_seconds = action_motion_cpu();
   report.tree_nodes = tree.size();
+  world_recorder.finish();
   trace.end(sim.time(), *outcome, report.ticks, report.planner.expansions);
   report.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -13,6 +13,7 @@
 #include "executive/run_report.hpp"
 #include "executive/scenario.hpp"
 #include "executive/trace_writer.hpp"
+#include "executive/world_recorder.hpp"
 #include "planner/domain.hpp"
 #include "planner/manipulation/manipulation_context.hpp"
 #include "world/simulation.hpp"
@@ -72,6 +73,7 @@ class RunSession {
   /// Watches for cycles without progress; a cycle the strategy cannot answer ends the run as
   /// a livelock, and a run cut off by its time limit reports what it was doing.
   ProgressMonitor progress;
+  WorldRecorder world_recorder;  ///< the trace's scene, poses, node tables and routes
 
  private:
   bool has_tag(const std::string& object, const std::string& tag) const;

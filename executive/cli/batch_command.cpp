@@ -7,6 +7,7 @@
 #include "executive/batch/child_process.hpp"
 #include "executive/batch/progress_display.hpp"
 #include "executive/batch/resume.hpp"
+#include "executive/cli/batch_pages.hpp"
 #include "executive/cli/commands.hpp"
 #include "executive/cli/flag_checks.hpp"
 #include "executive/value_ranges.hpp"
@@ -32,6 +33,7 @@ struct BatchArgs {
   double timeout = 600.0;
   std::optional<double> max_sim_time;
   std::string program;
+  std::string html_dir;
   bool quiet = false;
   bool without_disturbances = false;
   bool resume = false;
@@ -110,6 +112,8 @@ int run_batch_command(const BatchArgs& a) {
   if (a.max_sim_time) {
     options.extra_run_args = {"--max-sim-time", executive::format_number(*a.max_sim_time)};
   }
+  FailedRunPages pages(a.html_dir);
+  options.trace_dir = pages.trace_dir();
   batch::ProgressDisplay progress(stderr, batch::ProgressDisplay::mode_for(stderr, a.quiet));
   batch::BatchCallbacks callbacks;
   callbacks.describe = describe;
@@ -118,6 +122,7 @@ int run_batch_command(const BatchArgs& a) {
     *out << batch::to_json_line(line) << "\n";
     out->flush();  // a cluster job killed at its time limit keeps what it finished
     write_failed = write_failed || !*out;
+    pages.on_result(line);
   };
   callbacks.on_progress = [&](const batch::BatchProgress& p) { progress.update(p); };
   const batch::BatchSummary s = batch::run_batch(jobs, options, callbacks);
@@ -126,6 +131,10 @@ int run_batch_command(const BatchArgs& a) {
     std::cerr << "batch: " << s.runs << " of " << jobs.size() << " runs written to " << a.out;
     if (s.failed > 0) std::cerr << ", " << s.failed << " failed (see their \"error\")";
     std::cerr << "\n";
+    if (!a.html_dir.empty()) {
+      std::cerr << "batch: " << pages.pages()
+                << " replay page(s) of runs that missed their goal in " << a.html_dir << "/\n";
+    }
   }
   if (write_failed) {
     std::cerr << "pabt batch: " << a.out << ": cannot write the results\n";
@@ -165,6 +174,9 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-sim-time", a->max_sim_time,
                   "Simulated-time limit of every run (overrides the scenarios')")
       ->check(positive_up_to(executive::kMaxSimTimeLimit));
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--html-dir", a->html_dir,
+                  "Write a replay page (see pabt replay) for every run that missed its goal here");
   cmd->add_option("--program", a->program,
                   "The pabt executable that runs each job (default: this one)");
   cmd->add_flag("--without-disturbances", a->without_disturbances,

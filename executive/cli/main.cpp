@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   pabt::cli::add_batch_command(app, exit_code);
   pabt::cli::add_summarize_command(app, exit_code);
   pabt::cli::add_generate_command(app, exit_code);
+  pabt::cli::add_replay_command(app, exit_code);
   if (const auto unknown = pabt::cli::unknown_subcommand(app, argc, argv)) {
     std::cerr << *unknown << "\n";
     return pabt::cli::kExitBadInput;

@@ -19,7 +19,14 @@ pabt_add_unit_tests(pabt_executive_tests LAYER executive
     expectations_test.cpp
     progress_monitor_test.cpp
     replan_executive_test.cpp
-  LIBS pabt_executive)
+    trace_schema_test.cpp
+    world_recorder_test.cpp
+  LIBS pabt_executive nlohmann_json::nlohmann_json)
+
+# The replay page: a real run's trace -> one self-contained HTML file.
+pabt_add_unit_tests(pabt_replay_tests LAYER executive
+  SOURCES replay_page_test.cpp
+  LIBS pabt_replay pabt_executive nlohmann_json::nlohmann_json)
 
 # The run-time property over mutated library scenarios (run_property_test.cpp): labelled
 # `property`, not `unit`, since it runs 300 short scenarios (about a minute in all).

@@ -38,3 +38,8 @@ add_test(NAME cli.bad_input
   COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_input -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cli_test.cmake)
 set_tests_properties(cli.bad_input PROPERTIES LABELS scenario TIMEOUT 120)
+# The replay page from the command line: run --html, replay, batch --html-dir (about 10 s).
+add_test(NAME cli.replay
+  COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/replay -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_cli_test.cmake)
+set_tests_properties(cli.replay PROPERTIES LABELS scenario TIMEOUT 300)
