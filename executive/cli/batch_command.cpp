@@ -174,7 +174,6 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-sim-time", a->max_sim_time,
                   "Simulated-time limit of every run (overrides the scenarios')")
       ->check(positive_up_to(executive::kMaxSimTimeLimit));
-      ->check(CLI::PositiveNumber);
   cmd->add_option("--html-dir", a->html_dir,
                   "Write a replay page (see pabt replay) for every run that missed its goal here");
   cmd->add_option("--program", a->program,
