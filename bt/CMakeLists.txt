@@ -13,6 +13,8 @@ add_library(pabt_bt
   timeout.cpp
   tree.cpp
   xml_export.cpp
+  xml_import.cpp
+  xml_reader.cpp
 )
 target_include_directories(pabt_bt PUBLIC ${PABT_SOURCE_ROOT})
 target_link_libraries(pabt_bt PRIVATE pabt_options)

@@ -62,8 +62,7 @@ void Tree::adopt_node(std::unique_ptr<Node> node, std::string_view name) {
   node->id_ = static_cast<NodeId>(nodes_.size());
   node->name_ = names_.store(name);
   if (auto* leaf = dynamic_cast<Leaf*>(node.get())) {
-    const std::string type_id = default_type_id(name);
-    leaf->type_id_ = type_id == name ? node->name_ : names_.store(type_id);
+    leaf->model_ = &*models_.insert(LeafModel{default_type_id(name), {}}).first;
   }
   nodes_.push_back(std::move(node));
 }
@@ -75,7 +74,12 @@ Action& Tree::action(std::string_view name, ActionHooks hooks, std::string_view 
 }
 
 void Tree::set_type_id(Leaf& leaf, std::string_view type_id) {
-  if (!type_id.empty()) leaf.type_id_ = names_.store(type_id);
+  if (!type_id.empty()) set_model(leaf, LeafModel{std::string(type_id), {}});
+}
+
+void Tree::set_model(Leaf& leaf, LeafModel model) {
+  if (model.id.empty()) model.id = leaf.model().id;
+  leaf.model_ = &*models_.insert(std::move(model)).first;
 }
 
 void Tree::set_root(Node& root) {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <initializer_list>
 #include <memory>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -90,8 +91,11 @@ class Tree {
   /// '(' ("Ball Found" → "BallFound").
   Action& action(std::string_view name, ActionHooks hooks, std::string_view type_id = {});
 
-  /// Sets the leaf's type id (BehaviorTree.CPP's `ID`); empty keeps the default.
+  /// Sets the leaf's type id (BehaviorTree.CPP's `ID`) and no ports; empty keeps the default.
   void set_type_id(Leaf& leaf, std::string_view type_id);
+  /// Sets the leaf's model: its type id and its ports (an empty id keeps the current one).
+  /// Models are interned: leaves with equal models share one copy.
+  void set_model(Leaf& leaf, LeafModel model);
 
   void set_root(Node& root);
   Node* root() const { return root_; }
@@ -166,6 +170,7 @@ class Tree {
 
   std::vector<std::unique_ptr<Node>> nodes_;  // index = id
   StringArena names_;
+  std::set<LeafModel> models_;  // node-based: stable addresses for the leaves that point here
   Node* root_ = nullptr;
   Clock clock_;
   TickContext ctx_;

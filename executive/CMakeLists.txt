@@ -18,6 +18,7 @@ add_library(pabt_scenario
   scenario_error.cpp
   scenario_loader.cpp
   scene_readers.cpp
+  tree_file.cpp
   yaml_document.cpp
   yaml_reader.cpp
   yaml_scalars.cpp

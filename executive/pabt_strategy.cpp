@@ -1,5 +1,7 @@
 #include "executive/pabt_strategy.hpp"
 
+#include "executive/tree_file.hpp"
+
 namespace pabt::executive {
 
 namespace {
@@ -36,6 +38,10 @@ std::string describe(const planner::RefineResult& r) {
 PabtStrategy::PabtStrategy(RunSession& run)
     : run_(run), planner_(run.tree, run.domain, planner_limits(run.scenario.limits)) {
   std::vector<bt::Node*> safety;
+  if (run.scenario.tree) {
+    for (bt::Node* n : tree_file_subtrees(*run.scenario.tree, run.tree, run.domain, planner_))
+      safety.push_back(n);
+  }
   for (const SafetySpec& sf : run.scenario.safety)
     safety.push_back(&planner_.make_condition(sf.literal));
   planner_.initialize({}, safety);

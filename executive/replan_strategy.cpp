@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "bt/sequence.hpp"
+#include "executive/scenario_loader.hpp"
 #include "planner/literal_condition.hpp"
 #include "planner/plan_tree.hpp"
 
@@ -36,6 +37,12 @@ ReplanStrategy::ReplanStrategy(RunSession& run, const ReplanOptions& options)
                }()),
       max_plans_(std::max<std::size_t>(1, run.scenario.limits.max_expansions)),
       max_breaks_without_progress_(run.scenario.limits.max_retries_per_action) {
+  if (run.scenario.tree) {
+    // A hand-written subtree is for PA-BT to grow; the baseline plans from scratch.
+    throw ScenarioError(run.scenario.tree->mark,
+                        "tree: is read by the PA-BT executive only; the replanning baseline "
+                        "plans every step itself");
+  }
   for (const SafetySpec& sf : run.scenario.safety) {
     safety_.push_back(
         {sf.literal, std::make_shared<std::function<bool()>>(run.domain.bind(sf.literal))});
@@ -220,6 +227,7 @@ bt::Node& ReplanStrategy::compile(const planner::SequencePlan& plan, std::size_t
     if (!(*s.check)()) continue;  // the plan achieves it first: nothing to monitor yet
     auto& c = tree.adopt(std::make_unique<planner::LiteralCondition>(s.literal, bind(s.literal)),
                          s.literal.to_string());
+    tree.set_model(c, run_.domain.condition_model(s.literal));
     monitors_.push_back(&c);
   }
   if (monitors_.empty()) return steps;

@@ -44,6 +44,16 @@ struct SafetySpec {
   SourceMark mark;
 };
 
+/// `tree: {file: F}`: a subtree written by hand in BehaviorTree.CPP v4 XML (a safety subtree,
+/// a starting tree), ticked first, before the safety conditions and the goals; its leaves are
+/// the domain's predicates and action templates, bound by ID and ports (planner/xml_subtree.hpp)
+/// when the run builds its tree, and the planner grows it like the rest.
+struct TreeFileSpec {
+  std::filesystem::path file;  ///< absolute
+  std::string text;            ///< the file's content, read when the scenario was loaded
+  SourceMark mark;             ///< where `file:` is written
+};
+
 /// How a run may end.
 enum class Outcome { GoalReached, Unachievable, TimeLimit };
 
@@ -102,6 +112,7 @@ struct Scenario {
   world::SceneSpec world;
   std::vector<GoalSpec> goals;
   std::vector<SafetySpec> safety;
+  std::optional<TreeFileSpec> tree;
   Limits limits;
   std::optional<Expectations> expect;
   /// Tags of each object, by object name (objects without tags are absent).

@@ -15,9 +15,9 @@ namespace pabt::executive {
 namespace {
 
 const std::vector<std::string> kTopLevelKeys = {
-    "name",    "description", "seed",      "robot",   "physics", "floor",
-    "battery", "charger",     "furniture", "objects", "regions", "movers",
-    "events",  "faults",      "goals",     "safety",  "limits",  "expect"};
+    "name",    "description", "seed",    "robot",   "physics", "floor",  "battery",
+    "charger", "furniture",   "objects", "regions", "movers",  "events", "faults",
+    "goals",   "safety",      "tree",    "limits",  "expect"};
 
 // A caller's mistake, not the file's: found before the file is read.
 void check_options(const LoadOptions& options) {
@@ -88,6 +88,7 @@ Scenario load(const std::filesystem::path& file, const LoadOptions& options) {
   if (const auto v = top.get("faults")) s.world.faults = read_faults(ctx, *v);
   s.goals = read_goals(ctx, top.require("goals"));
   if (const auto v = top.get("safety")) s.safety = read_safety(ctx, *v);
+  if (const auto v = top.get("tree")) s.tree = read_tree_file(ctx, *v, s.world.base_dir);
   if (const auto v = top.get("limits")) read_limits(ctx, *v, s.limits);
   if (const auto v = top.get("expect")) s.expect = read_expect(ctx, *v);
 

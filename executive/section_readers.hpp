@@ -53,6 +53,12 @@ std::vector<SafetySpec> read_safety(LoadContext& ctx, const Item& item);
 /// `limits:` into `limits` (whose `battery_low` it leaves alone).
 void read_limits(LoadContext& ctx, const Item& item, Limits& limits);
 
+// tree_file.cpp
+/// `tree:`: reads the file it names and checks its XML and its control nodes (the leaves are
+/// checked against the domain when the run builds its tree).
+TreeFileSpec read_tree_file(LoadContext& ctx, const Item& item,
+                            const std::filesystem::path& base_dir);
+
 // expect_reader.cpp
 Expectations read_expect(LoadContext& ctx, const Item& item);
 

@@ -12,6 +12,7 @@ add_library(pabt_planner
   relaxed_cost.cpp
   relevant_actions.cpp
   sequence_planner.cpp
+  xml_subtree.cpp
   manipulation/arm_actions.cpp
   manipulation/arm_steps.cpp
   manipulation/base_actions.cpp

@@ -72,4 +72,73 @@ std::vector<ActionInstance> Domain::achievers(const Literal& goal, std::string& 
   return found;
 }
 
+std::vector<std::string> port_names(const PredicateDef& predicate) {
+  const auto& types = predicate.param_types;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    const auto repeats = std::count(types.begin(), types.end(), types[i]);
+    if (repeats == 1) {
+      names.push_back(types[i]);
+      continue;
+    }
+    const auto nth =
+        std::count(types.begin(), types.begin() + static_cast<std::ptrdiff_t>(i), types[i]);
+    names.push_back(types[i] + std::to_string(nth + 1));
+  }
+  return names;
+}
+
+const ActionTemplate* Domain::action_template(std::string_view name) const {
+  for (const ActionTemplate& t : templates_) {
+    if (t.name == name) return &t;
+  }
+  return nullptr;
+}
+
+bt::LeafModel Domain::condition_model(const Literal& literal) const {
+  bt::LeafModel model{literal.predicate, {}};
+  const PredicateDef* def = predicate(literal.predicate);
+  if (def == nullptr || def->param_types.size() != literal.args.size()) return model;
+  const std::vector<std::string> names = port_names(*def);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    model.ports.push_back({names[i], literal.args[i], def->param_types[i]});
+  return model;
+}
+
+bt::LeafModel Domain::action_model(const ActionInstance& instance) const {
+  bt::LeafModel model{instance.template_name, {}};
+  const ActionTemplate* t = action_template(instance.template_name);
+  if (t == nullptr || t->params.size() != instance.args.size()) return model;
+  for (std::size_t i = 0; i < t->params.size(); ++i)
+    model.ports.push_back({t->params[i].name, instance.args[i], t->params[i].type});
+  return model;
+}
+
+std::optional<ActionInstance> Domain::bind_action(const std::string& template_name,
+                                                  const std::vector<std::string>& args,
+                                                  std::string& why_not) const {
+  const ActionTemplate* t = action_template(template_name);
+  if (t == nullptr) {
+    why_not = "no action template '" + template_name + "'";
+    return std::nullopt;
+  }
+  if (t->params.size() != args.size() || t->binds_through.predicate.empty()) {
+    why_not = "template '" + template_name + "' cannot be bound from arguments";
+    return std::nullopt;
+  }
+  Literal goal{t->binds_through.predicate, {}};
+  for (const std::string& name : t->binds_through.args) {
+    for (std::size_t i = 0; i < t->params.size(); ++i) {
+      if (t->params[i].name == name) goal.args.push_back(args[i]);
+    }
+  }
+  std::string reason;
+  for (ActionInstance& inst : t->instantiate(goal, reason)) {
+    if (inst.args == args) return std::move(inst);
+  }
+  why_not = "no " + template_name + " achieves " + goal.to_string() + " with these arguments" +
+            (reason.empty() ? std::string() : ": " + reason);
+  return std::nullopt;
+}
+
 }  // namespace pabt::planner

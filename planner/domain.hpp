@@ -3,11 +3,13 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "bt/action.hpp"
+#include "bt/leaf.hpp"
 #include "planner/literal.hpp"
 
 namespace pabt::planner {
@@ -25,6 +27,13 @@ struct PredicateDef {
   std::string doc;
 };
 
+/// A parameter of an action template: how its actions' arguments are named (the ports of
+/// `<Pick arm="left" object="cube"/>` in BehaviorTree.CPP XML) and what they name.
+struct Parameter {
+  std::string name;  ///< "arm"
+  std::string type;  ///< "arm", "object", "region", "place"
+};
+
 /// One way of achieving a condition, with every parameter bound: what it needs, what it does,
 /// and how to build the executable BT action.
 ///
@@ -39,6 +48,9 @@ struct ActionInstance {
   double cost = 1.0;
   /// Builds the executable action (it is given to the tree, which then owns it).
   std::function<std::unique_ptr<bt::Action>()> make_action;
+  /// The values of the template's parameters, in order (`{"left", "cube"}`); empty when the
+  /// template declares none.
+  std::vector<std::string> args{};
 };
 
 /// An action template: data plus small functions, so that a user can add one without touching
@@ -54,7 +66,20 @@ struct ActionTemplate {
   std::vector<std::string> achieves;
   std::function<std::vector<ActionInstance>(const Literal& goal, std::string& why_not)> instantiate;
   std::string doc;
+  /// The parameters of its actions: their ports in BehaviorTree.CPP XML.
+  std::vector<Parameter> params{};
+  /// The literal its actions achieve, written over the parameter names (`holding(arm,
+  /// object)`): an action read from a file (`<Pick arm="left" object="cube"/>`) is bound by
+  /// instantiating the template for that literal (`holding(left, cube)`) and taking the
+  /// instance with these arguments, so that its continuous parameters are drawn as the
+  /// planner's are. A parameter that the literal does not name is matched after
+  /// instantiation (`PutDown`'s object: the one the arm holds).
+  Literal binds_through{};
 };
+
+/// The ports of a predicate's conditions (`<holding arm="left" object="cube"/>`): its
+/// parameter types, numbered when a type repeats (`object1`, `object2`).
+std::vector<std::string> port_names(const PredicateDef& predicate);
 
 /// The planner's model of the world: predicates and action templates.
 class Domain {
@@ -74,6 +99,18 @@ class Domain {
   /// in the order they were added among equal costs). When there is none, `why_not` collects
   /// the templates' reasons (or says that no template achieves the predicate).
   std::vector<ActionInstance> achievers(const Literal& goal, std::string& why_not) const;
+
+  const ActionTemplate* action_template(std::string_view name) const;
+  /// The model of a condition on `literal` (its predicate and one port per argument) and of an
+  /// instance's action (its template and one port per parameter), for the tree's leaves.
+  bt::LeafModel condition_model(const Literal& literal) const;
+  bt::LeafModel action_model(const ActionInstance& instance) const;
+  /// The instance of template `template_name` with these arguments (one per parameter), bound
+  /// through `ActionTemplate::binds_through`; nullopt with `why_not` said when it has none
+  /// now.
+  std::optional<ActionInstance> bind_action(const std::string& template_name,
+                                            const std::vector<std::string>& args,
+                                            std::string& why_not) const;
 
  private:
   std::map<std::string, PredicateDef, std::less<>> predicates_;

@@ -80,9 +80,10 @@ PabtPlanner::~PabtPlanner() {
   tree_.remove_observer(*recorder_);
 }
 
-LiteralCondition& PabtPlanner::make_condition(const Literal& literal) {
-  auto& c = tree_.adopt(std::make_unique<LiteralCondition>(literal, domain_.bind(literal)),
-                        literal.to_string());
+LiteralCondition& PabtPlanner::make_condition(const Literal& literal, std::string_view name) {
+  const std::string text = name.empty() ? literal.to_string() : std::string(name);
+  auto& c = tree_.adopt(std::make_unique<LiteralCondition>(literal, domain_.bind(literal)), text);
+  tree_.set_model(c, domain_.condition_model(literal));
   literals_.add(c);
   return c;
 }
@@ -90,8 +91,10 @@ LiteralCondition& PabtPlanner::make_condition(const Literal& literal) {
 bt::Sequence& PabtPlanner::initialize(const std::vector<Literal>& goals,
                                       const std::vector<bt::Node*>& safety) {
   auto& root = tree_.create<bt::Sequence>("goals");
-  for (bt::Node* s : safety)
+  for (bt::Node* s : safety) {
     root.add_child(*s);
+    mark_expanded(*s);
+  }
   for (const Literal& g : goals)
     root.add_child(make_condition(g));
   safety_count_ = safety.size();
@@ -130,6 +133,26 @@ bt::ControlNode& PabtPlanner::make_guard(const Literal& served) {
   bt::ControlNode& guard = make_unless(served);
   literals_.add_guard(guard);
   return guard;
+}
+
+void PabtPlanner::mark_expanded(const bt::Node& subtree) {
+  // In a hand-written subtree, `Fallback(condition, how to achieve it…)` is the author's
+  // expansion of the condition (a PPA fallback is one too): growing the condition again would
+  // put the planner's achievers beside the author's. What the author's alternatives need is
+  // expanded as usual.
+  const bt::Node* parent = subtree.parent();
+  const bool achieved_by_fallback =
+      parent != nullptr && parent->children().size() > 1 &&
+      parent->children().front() == &subtree &&
+      (parent->kind() == bt::NodeKind::PpaFallback || parent->kind() == bt::NodeKind::Fallback ||
+       parent->kind() == bt::NodeKind::FallbackWithMemory);
+  if (achieved_by_fallback) {
+    if (const auto* c = dynamic_cast<const LiteralCondition*>(&subtree)) {
+      expanded_literals_.insert(c->literal());
+    }
+  }
+  for (const bt::Node* child : subtree.children())
+    mark_expanded(*child);
 }
 
 std::size_t PabtPlanner::ppa_depth(const bt::Node& n) const {
@@ -189,7 +212,7 @@ void PabtPlanner::add_alternatives(bt::PpaFallback& ppa, std::vector<ActionInsta
     for (const Literal& pre : inst.preconditions)
       alternative.add_child(make_condition(pre));
     bt::Action& action = tree_.adopt(inst.make_action(), inst.name);
-    tree_.set_type_id(action, inst.template_name);
+    tree_.set_model(action, domain_.action_model(inst));
     alternative.add_child(action);
     tree_.attach(alternative, bt::Tree::Slot{&ppa, ppa.child_count()});
     tree_nodes_ += 2 + inst.preconditions.size();  // sequence, preconditions, action

@@ -60,7 +60,10 @@ class PabtPlanner {
   PabtPlanner& operator=(const PabtPlanner&) = delete;
 
   /// Builds `Sequence(safety…, goals…)` as the tree's root. Safety subtrees stay first: no
-  /// expansion or priority change ever places anything ahead of them.
+  /// expansion or priority change ever places anything ahead of them. A safety subtree may be
+  /// written by hand (read from a file): its conditions are expanded like any other, except
+  /// a condition that a fallback of the subtree achieves (`Fallback(condition, …)`, a PPA
+  /// fallback): it counts as expanded already.
   bt::Sequence& initialize(const std::vector<Literal>& goals,
                            const std::vector<bt::Node*>& safety = {});
 
@@ -74,8 +77,9 @@ class PabtPlanner {
   RefineResult refine();
 
   /// A condition node for `literal`, bound through the domain (for hand-built subtrees, such
-  /// as safety subtrees, so that the planner can see what they achieve).
-  LiteralCondition& make_condition(const Literal& literal);
+  /// as safety subtrees, so that the planner can see what they achieve), named `name` (empty:
+  /// the literal as text).
+  LiteralCondition& make_condition(const Literal& literal, std::string_view name = {});
 
   const PlannerStats& stats() const { return stats_; }
   const PlannerLimits& limits() const { return limits_; }
@@ -101,6 +105,9 @@ class PabtPlanner {
   /// needed only until `served` holds.
   bt::ControlNode& make_guard(const Literal& served);
   std::size_t ppa_depth(const bt::Node& n) const;
+  /// Counts the first child of every fallback in the hand-written `subtree` as expanded, when
+  /// it is a condition and the fallback has more children.
+  void mark_expanded(const bt::Node& subtree);
   ExpansionReport expand(LiteralCondition& condition, std::size_t depth,
                          std::vector<ActionInstance> instances, bool duplicate,
                          const Stopwatch& sw);

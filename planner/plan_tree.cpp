@@ -9,8 +9,10 @@ bt::SequenceWithMemory& build_plan_tree(bt::Tree& tree, const Domain& domain,
                                         const std::vector<PlanStep>& steps, const std::string& name,
                                         const LiteralBinder& bind) {
   auto condition = [&](const Literal& l) -> bt::Node& {
-    return tree.adopt(std::make_unique<LiteralCondition>(l, bind ? bind(l) : domain.bind(l)),
-                      l.to_string());
+    auto& c = tree.adopt(std::make_unique<LiteralCondition>(l, bind ? bind(l) : domain.bind(l)),
+                         l.to_string());
+    tree.set_model(c, domain.condition_model(l));
+    return c;
   };
   auto& plan = tree.create<bt::SequenceWithMemory>(name);
   for (const PlanStep& step : steps) {
@@ -20,7 +22,7 @@ bt::SequenceWithMemory& build_plan_tree(bt::Tree& tree, const Domain& domain,
     for (const Literal& pre : inst.preconditions)
       seq.add_child(condition(pre));
     bt::Action& action = tree.adopt(inst.make_action(), inst.name);
-    tree.set_type_id(action, inst.template_name);
+    tree.set_model(action, domain.action_model(inst));
     if (inst.adds.empty()) {  // nothing to judge it by but its own result
       seq.add_child(action);
       plan.add_child(seq);

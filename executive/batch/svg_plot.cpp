@@ -139,32 +139,6 @@ void draw_panel(std::ostringstream& o, const PlotPanel& p, const PlotSpec& spec,
 
 }  // namespace
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string distribution_svg(const std::vector<PlotPanel>& panels, const PlotSpec& spec) {
   const int columns = std::max(1, std::min<int>(spec.columns, static_cast<int>(panels.size())));
   const int rows = static_cast<int>((panels.size() + static_cast<std::size_t>(columns) - 1) /

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "bt/xml_escape.hpp"
+
 namespace pabt::batch {
 
 /// The values of one executive in one panel.
@@ -37,7 +39,7 @@ struct PlotSpec {
 /// tests can find what was drawn.
 std::string distribution_svg(const std::vector<PlotPanel>& panels, const PlotSpec& spec);
 
-/// `text` with & < > " ' escaped for XML.
-std::string xml_escape(const std::string& text);
+/// `text` with & < > " ' escaped for XML (one definition, shared with the tree's XML export).
+using bt::xml_escape;
 
 }  // namespace pabt::batch

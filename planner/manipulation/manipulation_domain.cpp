@@ -124,9 +124,12 @@ ActionTemplate move_to(ManipulationContext& ctx) {
                      {lit("reachable", {arm, place})},
                      {lit("reachable", {"*", "*"}), lit("robot_at", {"*"})},
                      cost,
-                     make<MoveToAction>(std::ref(ctx), *a, place)}};
+                     make<MoveToAction>(std::ref(ctx), *a, place),
+                     {arm, place}}};
           },
-          "Drive to a base pose from which the arm reaches the place."};
+          "Drive to a base pose from which the arm reaches the place.",
+          {{"arm", "arm"}, {"place", "place"}},
+          lit("reachable", {"arm", "place"})};
 }
 
 // Two grasp families are two templates, so that one condition gets a fallback over both:
@@ -152,10 +155,13 @@ ActionTemplate pick(ManipulationContext& ctx, GraspFamily family) {
                      {lit("holding", {arm, obj})},
                      {lit("hand_empty", {arm}), lit("in_region", {obj, "*"})},
                      base_cost + 0.1 * static_cast<double>(*a),
-                     make<PickAction>(std::ref(ctx), *a, obj, family)}};
+                     make<PickAction>(std::ref(ctx), *a, obj, family),
+                     {arm, obj}}};
           },
           family == GraspFamily::Side ? "Grasp the object from the side."
-                                      : "Grasp the object from above."};
+                                      : "Grasp the object from above.",
+          {{"arm", "arm"}, {"object", "object"}},
+          lit("holding", {"arm", "object"})};
 }
 
 ActionTemplate pick_top(ManipulationContext& ctx) {
@@ -197,11 +203,14 @@ ActionTemplate place(ManipulationContext& ctx) {
                              {lit("in_region", {obj, region_name}), lit("hand_empty", {arm})},
                              {lit("holding", {arm, obj})},
                              2.0 + 0.1 * static_cast<double>(a),
-                             make<PlaceAction>(std::ref(ctx), a, obj, spot)});
+                             make<PlaceAction>(std::ref(ctx), a, obj, spot),
+                             {arm, obj, region_name}});
             }
             return out;
           },
-          "Put the held object down at a free spot inside the region."};
+          "Put the held object down at a free spot inside the region.",
+          {{"arm", "arm"}, {"object", "object"}, {"region", "region"}},
+          lit("in_region", {"object", "region"})};
 }
 
 ActionTemplate put_down(ManipulationContext& ctx) {
@@ -222,9 +231,12 @@ ActionTemplate put_down(ManipulationContext& ctx) {
                      {lit("hand_empty", {arm})},
                      {lit("holding", {arm, *held})},
                      1.0,
-                     make<PutDownAction>(std::ref(ctx), *a, *held)}};
+                     make<PutDownAction>(std::ref(ctx), *a, *held),
+                     {arm, *held}}};
           },
-          "Put what the arm holds down on the floor nearby, clear of the robot's routes."};
+          "Put what the arm holds down on the floor nearby, clear of the robot's routes.",
+          {{"arm", "arm"}, {"object", "object"}},
+          lit("hand_empty", {"arm"})};
 }
 
 // The object or mover that blocks the route to `place` now, or a reason.
@@ -260,11 +272,14 @@ ActionTemplate move_aside(ManipulationContext& ctx) {
                              {lit("path_clear", {place}), lit("hand_empty", {arm})},
                              {lit("holding", {arm, b->body})},
                              4.0 + 0.1 * static_cast<double>(a),
-                             make<PutDownAction>(std::ref(ctx), a, b->body)});
+                             make<PutDownAction>(std::ref(ctx), a, b->body),
+                             {arm, b->body, place}});
             }
             return out;
           },
-          "Carry the object that blocks the way to a spot clear of the routes."};
+          "Carry the object that blocks the way to a spot clear of the routes.",
+          {{"arm", "arm"}, {"object", "object"}, {"place", "place"}},
+          lit("path_clear", {"place"})};
 }
 
 ActionTemplate push_aside(ManipulationContext& ctx) {
@@ -303,12 +318,15 @@ ActionTemplate push_aside(ManipulationContext& ctx) {
                        {lit("path_clear", {place})},
                        {lit("robot_at", {"*"}), lit("reachable", {"*", "*"})},
                        3.0,
-                       make<PushAction>(std::ref(ctx), b->body, name)}};
+                       make<PushAction>(std::ref(ctx), b->body, name),
+                       {b->body, place}}};
             }
             why_not = "no free spot beside '" + b->body + "' to push it from";
             return {};
           },
-          "Push a ball that blocks the way across the route."};
+          "Push a ball that blocks the way across the route.",
+          {{"ball", "object"}, {"place", "place"}},
+          lit("path_clear", {"place"})};
 }
 
 ActionTemplate wait_until_clear(ManipulationContext& ctx) {
@@ -328,9 +346,12 @@ ActionTemplate wait_until_clear(ManipulationContext& ctx) {
                      {lit("path_clear", {place})},
                      {},
                      5.0,
-                     make<WaitAction>(std::ref(ctx), place)}};
+                     make<WaitAction>(std::ref(ctx), place),
+                     {place}}};
           },
-          "Wait while a moving obstacle crosses the route."};
+          "Wait while a moving obstacle crosses the route.",
+          {{"place", "place"}},
+          lit("path_clear", {"place"})};
 }
 
 ActionTemplate go_to(ManipulationContext& ctx) {
@@ -348,9 +369,12 @@ ActionTemplate go_to(ManipulationContext& ctx) {
                      {lit("robot_at", {place})},
                      {lit("robot_at", {"*"}), lit("reachable", {"*", "*"})},
                      1.0,
-                     make<GoToAction>(std::ref(ctx), place)}};
+                     make<GoToAction>(std::ref(ctx), place),
+                     {place}}};
           },
-          "Drive to a base pose, onto the charger, or into a region."};
+          "Drive to a base pose, onto the charger, or into a region.",
+          {{"place", "place"}},
+          lit("robot_at", {"place"})};
 }
 
 ActionTemplate recharge(ManipulationContext& ctx) {
@@ -368,9 +392,12 @@ ActionTemplate recharge(ManipulationContext& ctx) {
                      {lit("battery_ok")},
                      {},
                      1.0,
-                     make<RechargeAction>(std::ref(ctx))}};
+                     make<RechargeAction>(std::ref(ctx)),
+                     {}}};
           },
-          "Charge at the charger until the battery is full."};
+          "Charge at the charger until the battery is full.",
+          {},
+          lit("battery_ok")};
 }
 
 }  // namespace

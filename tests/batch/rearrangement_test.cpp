@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -20,11 +21,11 @@ const std::string kUrdf = std::string(PABT_SOURCE_DIR) + "/scenarios/robots/sing
 // Loads the generated text as `pabt` does: goals checked against the domain's predicates. The
 // file's name tells every option apart: CTest runs the test cases in parallel processes.
 executive::Scenario load(const RearrangementOptions& o) {
-  const fs::path file =
-      fs::temp_directory_path() /
-      ("pabt_rearrangement_" + std::to_string(o.objects) + "_" + std::to_string(o.seed) +
-       (o.mover ? "" : "_still") +
-       (o.row_length > 0 ? "_rows" + std::to_string(o.row_length) : "") + ".yaml");
+  const fs::path file = fs::temp_directory_path() /
+                        ("pabt_rearrangement_" + std::to_string(o.objects) + "_" +
+                         std::to_string(o.seed) + (o.mover ? "" : "_still") +
+                         (o.row_length > 0 ? "_rows" + std::to_string(o.row_length) : "") + "_" +
+                         std::to_string(::getpid()) + ".yaml");
   std::ofstream(file) << rearrangement_yaml(o);
   executive::LoadOptions options;
   for (const auto& p : planner::manipulation::manipulation_vocabulary())

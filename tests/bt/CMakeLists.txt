@@ -10,6 +10,10 @@ pabt_add_unit_tests(pabt_bt_tests LAYER bt
     ppa_fallback_test.cpp
     preemption_test.cpp
     tree_edit_test.cpp
+    btcpp_structure_test.cpp
+    xml_import_test.cpp
+    ../support/btcpp_structure.cpp
+    ../batch/xml_check.cpp
   LIBS pabt_bt)
 
 if(PABT_DOT_PROGRAM)

@@ -14,46 +14,16 @@
 #include "bt/sequence.hpp"
 #include "bt/timeout.hpp"
 #include "bt/xml_export.hpp"
+#include "every_kind.hpp"
 #include "golden.hpp"
 #include "test_support.hpp"
+#include "tests/support/btcpp_structure.hpp"
 
 namespace pabt::bt {
 namespace {
 
 using ::testing::HasSubstr;
-
-// A tree with every kind, in a shape a planner could have grown.
-void build_every_kind(Tree& tree) {
-  auto cond = [&](const char* name, bool value) -> Node& {
-    return tree.condition(name, [value] { return value; });
-  };
-  auto act = [&](const char* name, const char* type) -> Node& {
-    return tree.action(name, {.start = [] { return Status::Running; }}, type);
-  };
-  auto& ppa = tree.create<PpaFallback>(
-      "holding(cube)",
-      {&cond("holding(cube)", false),
-       &tree.create<Sequence>("Pick(cube)", {&cond("near(cube)", true), &cond("hand_empty", true),
-                                             &act("Pick(cube)", "Pick")}),
-       &tree.create<Sequence>("Scoop(cube)", {&act("Scoop(cube)", "Scoop")})});
-  auto& decorated = tree.create<SequenceWithMemory>(
-      "decorated", {&tree.create<Inverter>("not", {&cond("Battery Low", false)}),
-                    &tree.create<ForceSuccess>("optional", {&cond("Door Open", false)}),
-                    &tree.create<MaxTries>("tries", {&cond("Grasped", true)}, std::size_t{3}),
-                    &tree.create<Timeout>("limit", {&cond("Arrived", true)}, 2.5),
-                    &tree.create<Repeat>("thrice", {&cond("Beeped", true)}, 3),
-                    &tree.create<ForceFailure>("never", {&cond("Unused", true)})});
-  auto& par = tree.create<Parallel>(
-      "watch", {&cond("Safe", true), &cond("Lit", true), &cond("Quiet <&> \"x\"", true)},
-      std::size_t{2});
-  auto& memory_fb =
-      tree.create<FallbackWithMemory>("try both", {&cond("A", false), &cond("B", true)});
-  auto& root = tree.create<Sequence>(
-      "goals",
-      {&tree.create<Fallback>("ball", {&cond("Ball Found", true), &act("Find Ball", "FindBall")}),
-       &par, &memory_fb, &decorated, &ppa});
-  tree.set_root(root);
-}
+using ::testing::Not;
 
 std::string data(const char* file) {
   return std::string(PABT_TEST_DATA_DIR) + "/" + file;
@@ -92,9 +62,22 @@ TEST(Export, XmlMatchesGolden) {
   pabt::testing::expect_matches_golden(xml, data("every_kind.xml"));
   EXPECT_THAT(xml, HasSubstr("<root BTCPP_format=\"4\""));
   EXPECT_THAT(xml, HasSubstr("<Parallel name=\"watch\" success_count=\"2\" failure_count=\"2\">"));
-  EXPECT_THAT(xml, HasSubstr("<Action ID=\"Pick\" name=\"Pick(cube)\"/>"));
+  // The compact form, arguments as ports, declared in the model.
+  EXPECT_THAT(xml, HasSubstr("<Pick name=\"Pick(cube)\" object=\"cube\"/>"));
+  EXPECT_THAT(xml, HasSubstr("<Action ID=\"Pick\">\n      <input_port name=\"object\" "
+                             "type=\"std::string\">object</input_port>"));
+  EXPECT_THAT(xml, Not(HasSubstr("<Condition ID=\"holding\" name")));
+  // max-N-tries is no RetryUntilSuccessful: a custom decorator, declared.
+  EXPECT_THAT(xml, HasSubstr("<MaxTries name=\"tries\" max_failures=\"3\">"));
+  EXPECT_THAT(xml, HasSubstr("<Decorator ID=\"MaxTries\">"));
   EXPECT_THAT(xml, HasSubstr("<Timeout name=\"limit\" msec=\"2500\">"));
   EXPECT_THAT(xml, HasSubstr("Quiet &lt;&amp;&gt; &quot;x&quot;"));
+}
+
+TEST(Export, XmlHasTheStructureBtcppRequires) {
+  Tree tree;
+  build_every_kind(tree);
+  EXPECT_EQ(pabt::test::btcpp_structure_problem(to_btcpp_xml(tree)), std::nullopt);
 }
 
 TEST(Export, EmptyTree) {

@@ -14,7 +14,11 @@ pabt_add_unit_tests(pabt_scenario_tests LAYER executive
 # CTests).
 pabt_add_unit_tests(pabt_executive_tests LAYER executive
   SOURCES
+    btcpp_export_test.cpp
     executive_run_test.cpp
     expectations_test.cpp
     replan_executive_test.cpp
+    tree_file_test.cpp
+    ../support/btcpp_structure.cpp
+    ../batch/xml_check.cpp
   LIBS pabt_executive)

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -77,7 +78,8 @@ TEST(ExecutiveRun, TimeLimitEndsTheRun) {
 }
 
 TEST(ExecutiveRun, SnapshotsAfterEveryRefinementAndTheSameSeedGivesTheSameTrace) {
-  const auto dir = std::filesystem::temp_directory_path() / "pabt_executive_run_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("pabt_executive_run_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const Scenario s = pick_and_place();
   RunOptions a;

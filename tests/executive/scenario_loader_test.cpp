@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 
 #include "executive/scenario_loader.hpp"
@@ -339,7 +340,8 @@ TEST(ScenarioDefaults, ApplyToEveryOmittedKey) {
 TEST(ScenarioDefaults, BatteryStartsFullOfItsOwnCapacity) {
   // Only `capacity` is given: `initial` follows it rather than keeping 100.
   const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / "pabt_battery_capacity_only.yaml";
+      std::filesystem::temp_directory_path() /
+      ("pabt_battery_capacity_only_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(file) << "robot: {urdf: " << data_path("robots/tiny.urdf").string()
                       << "}\nbattery: {capacity: 50, low: 10}\ngoals: [battery_ok]\n";
   const Scenario s = load_scenario(file, test_options());

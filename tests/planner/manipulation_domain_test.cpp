@@ -129,6 +129,8 @@ TEST_F(DomainFixture, PlaceBindsAFreePlacementOrSaysItCannotFit) {
   ASSERT_TRUE(spot.has_value());
   EXPECT_GE(spot->x(), 2.0);
   EXPECT_LE(spot->x(), 2.6);
+  EXPECT_GE(spot->y(), -0.3);
+  EXPECT_LE(spot->y(), 0.3);
   std::string why;
   EXPECT_TRUE(achievers("in_region(cube, slot)", &why).empty());
   EXPECT_THAT(why, HasSubstr("no collision-free placement of 'cube' fits in 'slot'"));

@@ -7,6 +7,11 @@ foreach(file IN LISTS scenario_files)
   set_tests_properties(scenario.${name} PROPERTIES LABELS scenario TIMEOUT 300)
 endforeach()
 
+# A scenario whose tree starts with a hand-written BehaviorTree.CPP XML subtree (`tree:`).
+add_test(NAME scenario.hand_written_safety
+  COMMAND pabt test "${PABT_SOURCE_ROOT}/tests/executive/data/tree/hand_written_safety.yaml")
+set_tests_properties(scenario.hand_written_safety PROPERTIES LABELS scenario TIMEOUT 300)
+
 # The CLI end to end: exit codes, bad input messages, DOT and XML output, determinism.
 add_test(NAME cli.end_to_end
   COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}

@@ -3,48 +3,48 @@
   <BehaviorTree ID="MainTree">
     <ReactiveSequence name="goals">
       <ReactiveFallback name="ball">
-        <Condition ID="BallFound" name="Ball Found"/>
-        <Action ID="FindBall" name="Find Ball"/>
+        <BallFound name="Ball Found"/>
+        <FindBall name="Find Ball"/>
       </ReactiveFallback>
       <Parallel name="watch" success_count="2" failure_count="2">
-        <Condition ID="Safe" name="Safe"/>
-        <Condition ID="Lit" name="Lit"/>
-        <Condition ID="Quietx" name="Quiet &lt;&amp;&gt; &quot;x&quot;"/>
+        <Safe name="Safe"/>
+        <Lit name="Lit"/>
+        <Quietx name="Quiet &lt;&amp;&gt; &quot;x&quot;"/>
       </Parallel>
       <Fallback name="try both">
-        <Condition ID="A" name="A"/>
-        <Condition ID="B" name="B"/>
+        <A name="A"/>
+        <B name="B"/>
       </Fallback>
       <Sequence name="decorated">
         <Inverter name="not">
-          <Condition ID="BatteryLow" name="Battery Low"/>
+          <BatteryLow name="Battery Low"/>
         </Inverter>
         <ForceSuccess name="optional">
-          <Condition ID="DoorOpen" name="Door Open"/>
+          <DoorOpen name="Door Open"/>
         </ForceSuccess>
-        <RetryUntilSuccessful name="tries" num_attempts="3">
-          <Condition ID="Grasped" name="Grasped"/>
-        </RetryUntilSuccessful>
+        <MaxTries name="tries" max_failures="3">
+          <Grasped name="Grasped"/>
+        </MaxTries>
         <Timeout name="limit" msec="2500">
-          <Condition ID="Arrived" name="Arrived"/>
+          <Arrived name="Arrived"/>
         </Timeout>
         <Repeat name="thrice" num_cycles="3">
-          <Condition ID="Beeped" name="Beeped"/>
+          <Beeped name="Beeped"/>
         </Repeat>
         <ForceFailure name="never">
-          <Condition ID="Unused" name="Unused"/>
+          <Unused name="Unused"/>
         </ForceFailure>
       </Sequence>
       <ReactiveFallback name="holding(cube)">
-        <Condition ID="holding" name="holding(cube)"/>
+        <holding name="holding(cube)" object="cube"/>
         <Fallback name="holding(cube) alternatives">
           <ReactiveSequence name="Pick(cube)">
-            <Condition ID="near" name="near(cube)"/>
-            <Condition ID="hand_empty" name="hand_empty"/>
-            <Action ID="Pick" name="Pick(cube)"/>
+            <near name="near(cube)" object="cube"/>
+            <hand_empty name="hand_empty"/>
+            <Pick name="Pick(cube)" object="cube"/>
           </ReactiveSequence>
           <ReactiveSequence name="Scoop(cube)">
-            <Action ID="Scoop" name="Scoop(cube)"/>
+            <Scoop name="Scoop(cube)"/>
           </ReactiveSequence>
         </Fallback>
       </ReactiveFallback>
@@ -61,13 +61,22 @@
     <Action ID="FindBall"/>
     <Condition ID="Grasped"/>
     <Condition ID="Lit"/>
-    <Action ID="Pick"/>
+    <Decorator ID="MaxTries">
+      <input_port name="max_failures" type="unsigned int">failures of the child after which it fails without ticking it</input_port>
+    </Decorator>
+    <Action ID="Pick">
+      <input_port name="object" type="std::string">object</input_port>
+    </Action>
     <Condition ID="Quietx"/>
     <Condition ID="Safe"/>
     <Action ID="Scoop"/>
     <Condition ID="Unused"/>
     <Condition ID="hand_empty"/>
-    <Condition ID="holding"/>
-    <Condition ID="near"/>
+    <Condition ID="holding">
+      <input_port name="object" type="std::string">object</input_port>
+    </Condition>
+    <Condition ID="near">
+      <input_port name="object" type="std::string">object</input_port>
+    </Condition>
   </TreeNodesModel>
 </root>
