@@ -14,27 +14,11 @@
 #include "bt/xml_import.hpp"
 #include "executive/executive.hpp"
 #include "executive/scenario_loader.hpp"
-#include "planner/manipulation/manipulation_domain.hpp"
 #include "scenario_test_support.hpp"
 #include "tests/support/btcpp_structure.hpp"
-#include "world/robot_model.hpp"
 
 namespace pabt::executive {
 namespace {
-
-LoadOptions library_options() {
-  LoadOptions options;
-  for (const auto& p : planner::manipulation::manipulation_vocabulary())
-    options.predicates.push_back({p.name, p.param_types});
-  options.arm_names = [](const std::filesystem::path& urdf) {
-    std::vector<std::string> names;
-    const world::RobotModel robot = world::RobotModel::load(urdf);  // outlives the loop
-    for (const auto& arm : robot.arms())
-      names.push_back(arm.name);
-    return names;
-  };
-  return options;
-}
 
 std::vector<std::string> library() {
   std::vector<std::string> names;
@@ -48,7 +32,7 @@ std::vector<std::string> library() {
 
 Scenario scenario(const std::string& name) {
   return load_scenario(std::filesystem::path(PABT_SOURCE_DIR) / "scenarios" / (name + ".yaml"),
-                       library_options());
+                       testing::library_options());
 }
 
 // Reads `xml` back without a domain: leaves as the file's model declares them.

@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include "executive/scenario_loader.hpp"
+#include "planner/manipulation/manipulation_domain.hpp"
+#include "world/robot_model.hpp"
 
 namespace pabt::executive::testing {
 
@@ -79,6 +81,22 @@ inline LoadOptions test_options() {
       throw std::runtime_error("no <robot> element in " + urdf.filename().string());
     }
     return {"left", "right"};
+  };
+  return options;
+}
+
+/// The load options `pabt` itself passes: the manipulation domain's predicates, and the arms of
+/// the robot's URDF (for files that use the real robots, such as the library's).
+inline LoadOptions library_options() {
+  LoadOptions options;
+  for (const auto& p : planner::manipulation::manipulation_vocabulary())
+    options.predicates.push_back({p.name, p.param_types});
+  options.arm_names = [](const std::filesystem::path& urdf) {
+    const world::RobotModel robot = world::RobotModel::load(urdf);  // outlives the loop
+    std::vector<std::string> names;
+    for (const auto& arm : robot.arms())
+      names.push_back(arm.name);
+    return names;
   };
   return options;
 }

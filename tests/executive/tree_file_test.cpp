@@ -9,9 +9,7 @@
 #include "executive/executive.hpp"
 #include "executive/expectations.hpp"
 #include "executive/scenario_loader.hpp"
-#include "planner/manipulation/manipulation_domain.hpp"
 #include "scenario_test_support.hpp"
-#include "world/robot_model.hpp"
 
 namespace pabt::executive {
 namespace {
@@ -19,20 +17,6 @@ namespace {
 using testing::data_path;
 using ::testing::HasSubstr;
 using testing::TempDir;
-
-LoadOptions options() {
-  LoadOptions o;
-  for (const auto& p : planner::manipulation::manipulation_vocabulary())
-    o.predicates.push_back({p.name, p.param_types});
-  o.arm_names = [](const std::filesystem::path& urdf) {
-    std::vector<std::string> names;
-    const world::RobotModel robot = world::RobotModel::load(urdf);  // outlives the loop
-    for (const auto& arm : robot.arms())
-      names.push_back(arm.name);
-    return names;
-  };
-  return o;
-}
 
 const char* kScenario = R"yaml(robot:
   urdf: %URDF%
@@ -56,7 +40,7 @@ std::string start_error(const TempDir& dir, const std::string& xml) {
   const auto file = dir.write("s.yaml", yaml);
   dir.write("start.xml", xml);
   try {
-    const Scenario s = load_scenario(file, options());
+    const Scenario s = load_scenario(file, testing::library_options());
     Executive exec(s);
   } catch (const ScenarioError& e) {
     return e.what();
@@ -70,7 +54,8 @@ std::string tree_of(const std::string& body) {
 }
 
 TEST(TreeFile, TheHandWrittenSafetySubtreeIsGrownAndTheGoalReached) {
-  const Scenario s = load_scenario(data_path("tree/hand_written_safety.yaml"), options());
+  const Scenario s =
+      load_scenario(data_path("tree/hand_written_safety.yaml"), testing::library_options());
   ASSERT_TRUE(s.tree.has_value());
   Executive exec(s);
   // The file's subtree is first under the root, leaves bound to predicates and templates.
@@ -116,7 +101,7 @@ TEST(TreeFile, XmlErrorsAreFoundWhenTheScenarioIsLoaded) {
   const auto file = dir.write("s.yaml", yaml);
   dir.write("start.xml", tree_of("    <ReactiveSequence>\n      <holding arm=\"arm\">\n"));
   try {
-    load_scenario(file, options());
+    load_scenario(file, testing::library_options());
     ADD_FAILURE() << "loaded";
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()), (dir.path() / "start.xml").string() +
@@ -124,7 +109,7 @@ TEST(TreeFile, XmlErrorsAreFoundWhenTheScenarioIsLoaded) {
   }
   std::filesystem::remove(dir.path() / "start.xml");
   try {
-    load_scenario(file, options());
+    load_scenario(file, testing::library_options());
     ADD_FAILURE() << "loaded";
   } catch (const ScenarioError& e) {
     EXPECT_THAT(std::string(e.what()), HasSubstr("s.yaml:10:"));
@@ -133,7 +118,8 @@ TEST(TreeFile, XmlErrorsAreFoundWhenTheScenarioIsLoaded) {
 }
 
 TEST(TreeFile, TheReplanningBaselineRefusesIt) {
-  const Scenario s = load_scenario(data_path("tree/hand_written_safety.yaml"), options());
+  const Scenario s =
+      load_scenario(data_path("tree/hand_written_safety.yaml"), testing::library_options());
   RunOptions o;
   o.executive = ExecutiveKind::Replan;
   EXPECT_THROW(Executive(s, o), ScenarioError);
