@@ -1,6 +1,8 @@
 #include "planner/xml_subtree.hpp"
 
 #include <map>
+#include <optional>
+#include <stdexcept>
 
 #include "bt/xml_import.hpp"
 
@@ -41,17 +43,27 @@ std::vector<std::string> arguments(const bt::XmlLeaf& leaf, const std::vector<st
 
 }  // namespace
 
+// An action leaf of the file: where it is, its template and its arguments.
+struct ActionLeaf {
+  bt::XmlPosition at;
+  std::string id;
+  std::vector<std::string> args;
+};
+
+bool same_place(bt::XmlPosition a, bt::XmlPosition b) {
+  return a.line == b.line && a.column == b.column;
+}
+
 bt::Node& read_xml_subtree(bt::Tree& tree, const Domain& domain, std::string_view text,
                            const ConditionMaker& make_condition) {
-  const auto make_leaf = [&](const bt::XmlLeaf& leaf) -> bt::Leaf& {
+  std::vector<ActionLeaf> actions;
+  // Checks a leaf against the domain: a condition's literal, or an action's arguments.
+  const auto check = [&](const bt::XmlLeaf& leaf) -> std::optional<Literal> {
     if (const PredicateDef* def = domain.predicate(leaf.id)) {
       if (leaf.declared_as == "Action") {
         fail(leaf.element.at, "'" + leaf.id + "' is a predicate: a Condition, not an Action");
       }
-      const Literal literal{leaf.id,
-                            arguments(leaf, port_names(*def), "predicate '" + leaf.id + "'")};
-      // The file's name, readable as the author wrote it; the literal is what is checked.
-      return make_condition(literal, leaf.name);
+      return Literal{leaf.id, arguments(leaf, port_names(*def), "predicate '" + leaf.id + "'")};
     }
     if (const ActionTemplate* t = domain.action_template(leaf.id)) {
       if (leaf.declared_as == "Condition") {
@@ -61,19 +73,47 @@ bt::Node& read_xml_subtree(bt::Tree& tree, const Domain& domain, std::string_vie
       std::vector<std::string> names;
       for (const Parameter& p : t->params)
         names.push_back(p.name);
-      const std::vector<std::string> args = arguments(leaf, names, "action '" + leaf.id + "'");
-      std::string why_not;
-      std::optional<ActionInstance> inst = domain.bind_action(leaf.id, args, why_not);
-      if (!inst) fail(leaf.element.at, "cannot bind action '" + leaf.id + "' now: " + why_not);
-      bt::Action& a = tree.adopt(inst->make_action(), leaf.name);
-      tree.set_model(a, domain.action_model(*inst));
-      return a;
+      actions.push_back(
+          {leaf.element.at, leaf.id, arguments(leaf, names, "action '" + leaf.id + "'")});
+      return std::nullopt;
     }
     fail(leaf.element.at, "unknown node ID '" + leaf.id +
                               "': neither a predicate nor an action template of the domain, nor "
                               "a BT.CPP control node or decorator pabt runs");
   };
-  return bt::read_btcpp_xml(tree, text, make_leaf);
+
+  // First every leaf is checked and the actions are listed; then the actions are bound, last
+  // first: an action binds the places that its preconditions, written before it, name (a
+  // Place binds `goal_zone#1` before the MoveTo that drives there needs its route).
+  bt::Tree scratch;
+  bt::read_btcpp_xml(scratch, text, [&](const bt::XmlLeaf& leaf) -> bt::Leaf& {
+    check(leaf);
+    return scratch.condition(leaf.name, [] { return false; });
+  });
+  std::vector<ActionInstance> bound(actions.size());
+  for (std::size_t i = actions.size(); i-- > 0;) {
+    std::string why_not;
+    std::optional<ActionInstance> inst =
+        domain.bind_action(actions[i].id, actions[i].args, why_not);
+    if (!inst) fail(actions[i].at, "cannot bind action '" + actions[i].id + "' now: " + why_not);
+    bound[i] = std::move(*inst);
+  }
+
+  std::size_t next = 0;
+  actions.clear();
+  return bt::read_btcpp_xml(tree, text, [&](const bt::XmlLeaf& leaf) -> bt::Leaf& {
+    if (std::optional<Literal> literal = check(leaf)) {
+      // The file's name, readable as the author wrote it; the literal is what is checked.
+      return make_condition(*literal, leaf.name);
+    }
+    if (next >= bound.size() || !same_place(actions.back().at, leaf.element.at)) {
+      throw std::logic_error("read_xml_subtree: the file's actions changed between passes");
+    }
+    const ActionInstance& inst = bound[next++];
+    bt::Action& a = tree.adopt(inst.make_action(), leaf.name);
+    tree.set_model(a, domain.action_model(inst));
+    return a;
+  });
 }
 
 }  // namespace pabt::planner

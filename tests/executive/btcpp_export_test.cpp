@@ -1,8 +1,8 @@
 // The BehaviorTree.CPP XML of every library scenario: the final tree after a run has the
 // structure BT.CPP 4.10 requires (tests/support/btcpp_structure.hpp), and export → import →
-// export is byte-identical, through the domain (leaves bound to its predicates and templates,
-// as a `tree:` file is read) for the initial trees, and through the structure-only reader for
-// the final trees, whose bound places (`goal_zone#1`) and blockers exist only mid-run.
+// export is byte-identical: through the domain (leaves bound to its predicates and templates,
+// as a `tree:` file is read) for the initial trees and for final trees whose actions bind at
+// the start, and through the structure-only reader for every final tree.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -77,6 +77,20 @@ TEST_P(LibraryExport, FinalTreeHasBtcppStructureAndRoundTrips) {
   const std::size_t nodes = xml.find('>', xml.find("<BehaviorTree ")) + 1;
   EXPECT_THAT(xml.substr(nodes, xml.find("<TreeNodesModel>") - nodes),
               ::testing::Not(::testing::HasSubstr(" ID=")));
+}
+
+// The final trees whose actions bind in the world as it is at the start: every action's
+// arguments name objects, regions and the places the file's own actions bind (a Place binds
+// `bin#1` for the MoveTo before it). A tree that pushed a ball aside or carried a blocker away
+// does not: its blocker is where the run found it, not where the next run starts.
+TEST(LibraryExport, FinalTreesRoundTripThroughTheDomain) {
+  for (const std::string name : {"example_1_1", "grasp_failure", "slip", "battery_safety"}) {
+    const Scenario s = scenario(name);
+    Executive exec(s);
+    exec.run();
+    const std::string xml = bt::to_btcpp_xml(exec.tree(), {.tree_id = s.name});
+    EXPECT_EQ(domain_round_trip(s, xml), xml) << name;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, LibraryExport, ::testing::ValuesIn(library()),
