@@ -13,6 +13,8 @@ add_library(pabt_bt
   timeout.cpp
   tree.cpp
   xml_export.cpp
+  xml_import.cpp
+  xml_reader.cpp
 )
 target_include_directories(pabt_bt PUBLIC $<BUILD_INTERFACE:${PABT_SOURCE_ROOT}>)
 target_link_libraries(pabt_bt PRIVATE $<BUILD_INTERFACE:pabt_options>)

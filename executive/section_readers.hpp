@@ -58,6 +58,12 @@ void read_limits(LoadContext& ctx, const Item& item, Limits& limits);
 void check_steps_per_tick(LoadContext& ctx, const Scenario& s, const std::optional<Item>& physics,
                           const std::optional<Item>& limits);
 
+// tree_file.cpp
+/// `tree:`: reads the file it names and checks its XML and its control nodes (the leaves are
+/// checked against the domain when the run builds its tree).
+TreeFileSpec read_tree_file(LoadContext& ctx, const Item& item,
+                            const std::filesystem::path& base_dir);
+
 // expect_reader.cpp
 Expectations read_expect(LoadContext& ctx, const Item& item);
 

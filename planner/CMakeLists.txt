@@ -16,6 +16,7 @@ add_library(pabt_core
   relaxed_cost.cpp
   relevant_actions.cpp
   sequence_planner.cpp
+  xml_subtree.cpp
 )
 target_include_directories(pabt_core PUBLIC $<BUILD_INTERFACE:${PABT_SOURCE_ROOT}>)
 target_link_libraries(pabt_core PUBLIC pabt_bt PRIVATE $<BUILD_INTERFACE:pabt_options>)

@@ -11,6 +11,10 @@ pabt_add_unit_tests(pabt_bt_tests LAYER bt
     preemption_test.cpp
     retire_test.cpp
     tree_edit_test.cpp
+    btcpp_structure_test.cpp
+    xml_import_test.cpp
+    ../support/btcpp_structure.cpp
+    ../batch/xml_check.cpp
   LIBS pabt_bt)
 
 if(PABT_DOT_PROGRAM)

@@ -14,6 +14,7 @@ pabt_add_unit_tests(pabt_scenario_tests LAYER executive
 # CTests).
 pabt_add_unit_tests(pabt_executive_tests LAYER executive
   SOURCES
+    btcpp_export_test.cpp
     executive_run_test.cpp
     run_watchdog_test.cpp
     expectations_test.cpp
@@ -21,6 +22,9 @@ pabt_add_unit_tests(pabt_executive_tests LAYER executive
     replan_executive_test.cpp
     trace_schema_test.cpp
     world_recorder_test.cpp
+    tree_file_test.cpp
+    ../support/btcpp_structure.cpp
+    ../batch/xml_check.cpp
   LIBS pabt_executive nlohmann_json::nlohmann_json)
 
 # The replay page: a real run's trace -> one self-contained HTML file.

@@ -15,6 +15,10 @@ foreach(file IN LISTS robust_files)
   add_test(NAME scenario.robust.${name} COMMAND pabt test "${file}")
   set_tests_properties(scenario.robust.${name} PROPERTIES LABELS scenario TIMEOUT 300)
 endforeach()
+# A scenario whose tree starts with a hand-written BehaviorTree.CPP XML subtree (`tree:`).
+add_test(NAME scenario.hand_written_safety
+  COMMAND pabt test "${PABT_SOURCE_ROOT}/tests/executive/data/tree/hand_written_safety.yaml")
+set_tests_properties(scenario.hand_written_safety PROPERTIES LABELS scenario TIMEOUT 300)
 
 # The CLI end to end: exit codes, bad input messages, DOT and XML output, determinism.
 add_test(NAME cli.end_to_end
