@@ -32,10 +32,13 @@ ObjectSpec object(std::string name, Shape shape, Eigen::Vector3d at) {
 }
 
 // A room with a table; four objects on the table, six on the floor; a cart going back and forth
-// through the floor objects and a ball-shaped robot circling the room.
-SceneSpec bench_scene() {
+// through the floor objects and a ball-shaped robot circling the room. `meshes`: the robot is
+// mesh_arm (single_arm with its link shapes as STL and COLLADA meshes, collided as hulls).
+SceneSpec bench_scene(bool meshes = false) {
   SceneSpec s;
-  s.robot.urdf = std::filesystem::path(PABT_SOURCE_DIR) / "scenarios/robots/single_arm.urdf";
+  const std::filesystem::path robots = std::filesystem::path(PABT_SOURCE_DIR) / "scenarios/robots";
+  s.robot.urdf = robots / (meshes ? "mesh_arm.urdf" : "single_arm.urdf");
+  if (meshes) s.robot.packages = {{"pabt_mesh_arm", robots / "pabt_mesh_arm"}};
   s.robot.arm_start = {{"arm", kFolded}};
   s.battery.capacity = s.battery.initial = 1e12;  // never runs out while benchmarking
   FurnitureSpec table;
@@ -91,7 +94,7 @@ BENCHMARK(BM_Step_RobotIdle)->Unit(benchmark::kMicrosecond)->UseRealTime();
 // The robot drives back and forth and swings its arm the whole time: every step runs the base
 // and arm controllers with their FCL blocking checks and poses the link bodies.
 void BM_Step_RobotMoving(benchmark::State& state) {
-  Simulation sim(bench_scene());
+  Simulation sim(bench_scene(state.range(0) != 0));
   sim.advance(2.0);
   const std::vector<Pose2> legs{{0.8, 0.5, 0.5}, {-0.8, 0.8, -0.5}};
   std::vector<double> left = kFolded, right = kFolded;
@@ -110,7 +113,8 @@ void BM_Step_RobotMoving(benchmark::State& state) {
   if (!sim.command_status(base).running() && sim.command_status(base).failed())
     state.SkipWithError(sim.command_status(base).message.c_str());
 }
-BENCHMARK(BM_Step_RobotMoving)->Unit(benchmark::kMicrosecond)->UseRealTime();
+// Arg 0: primitive link shapes; 1: the same links as meshes.
+BENCHMARK(BM_Step_RobotMoving)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // Bringing the FCL scene up to date after a step (objects, movers, robot); the step itself is
 // not timed.
@@ -144,7 +148,7 @@ std::vector<std::pair<Pose2, ArmJoints>> query_configs(const RobotModel& robot) 
 }
 
 void BM_RobotConfigFree(benchmark::State& state) {
-  Simulation sim(bench_scene());
+  Simulation sim(bench_scene(state.range(0) != 0));
   sim.advance(1.0);
   const CollisionScene& scene = sim.collision_scene();
   const auto configs = query_configs(sim.robot());
@@ -155,7 +159,8 @@ void BM_RobotConfigFree(benchmark::State& state) {
   }
   state.counters["free_fraction"] = static_cast<double>(free) / static_cast<double>(i);
 }
-BENCHMARK(BM_RobotConfigFree)->Unit(benchmark::kMicrosecond);
+// Arg 0: primitive link shapes; 1: the same links as meshes (convex hulls in FCL).
+BENCHMARK(BM_RobotConfigFree)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_BasePoseFree(benchmark::State& state) {
   Simulation sim(bench_scene());

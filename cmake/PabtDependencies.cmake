@@ -33,6 +33,10 @@ pabt_wrap_bullet(GLOBAL)
 find_package(urdfdom QUIET)
 pabt_require(urdfdom_FOUND "urdfdom (URDF parsing)" liburdfdom-dev)
 
+# Assimp: collision meshes (STL, COLLADA, OBJ) of robot links.
+find_package(assimp QUIET)
+pabt_require(assimp_FOUND "Assimp (mesh files)" libassimp-dev)
+
 find_package(yaml-cpp QUIET)
 pabt_require(yaml-cpp_FOUND "yaml-cpp (scenario files)" libyaml-cpp-dev)
 

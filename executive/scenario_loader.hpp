@@ -37,9 +37,11 @@ struct LoadOptions {
   std::optional<std::uint64_t> seed;
   /// The predicates goals may use; empty: goals are checked for syntax only.
   std::vector<PredicateSignature> predicates;
-  /// Names the robot's arms, given the resolved URDF path (the world's URDF loader); throws
-  /// std::runtime_error with a message for a bad URDF. Unset: arm names are not checked.
-  std::function<std::vector<std::string>(const std::filesystem::path&)> arm_names;
+  /// Names the robot's arms, given the resolved URDF path and the `robot.packages` map (the
+  /// world's URDF loader); throws std::runtime_error with a message for a bad URDF (or one of
+  /// its meshes). Unset: arm names are not checked.
+  std::function<std::vector<std::string>(const std::filesystem::path&, const world::PackageMap&)>
+      arm_names;
 };
 
 /// Reads and validates a scenario file (docs/scenario-format.md). Throws ScenarioError for

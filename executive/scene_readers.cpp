@@ -11,12 +11,33 @@ namespace {
 
 constexpr const char* kAxes[] = {"x", "y", "z"};
 
+// `robot.packages: {NAME: DIR}`: each DIR relative to the scenario's folder, and a folder.
+world::PackageMap read_packages(const YamlReader& yaml, const Item& item,
+                                const std::filesystem::path& base_dir) {
+  world::PackageMap packages;
+  for (const auto& [name, dir] : yaml.entries(item, "in robot.packages")) {
+    const std::string written = yaml.text(dir);
+    if (written.empty())
+      yaml.fail(dir, "expected the folder of package '" + name.node.Scalar() + "'");
+    std::filesystem::path path(written);
+    if (path.is_relative()) path = base_dir / path;
+    path = path.lexically_normal();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(path, ec))
+      fail(dir.mark, "package '" + name.node.Scalar() + "': folder '" + written +
+                         "' not found (resolved to " + path.string() + ")");
+    packages.emplace(name.node.Scalar(), path);
+  }
+  return packages;
+}
+
 }  // namespace
 
 world::RobotSpec read_robot(LoadContext& ctx, const Item& item,
                             const std::filesystem::path& base_dir, SourceMark& urdf_mark) {
   const YamlReader& yaml = ctx.yaml;
-  const Mapping m = yaml.mapping(item, "in robot", {"urdf", "start", "arm_start", "holding"});
+  const Mapping m =
+      yaml.mapping(item, "in robot", {"urdf", "packages", "start", "arm_start", "holding"});
   world::RobotSpec robot;
 
   const Item urdf = m.require("urdf");
@@ -35,9 +56,11 @@ world::RobotSpec read_robot(LoadContext& ctx, const Item& item,
          "robot URDF '" + written + "' is not a file (resolved to " + path.string() + ")");
   }
   robot.urdf = path;
+  if (const auto packages = m.get("packages"))
+    robot.packages = read_packages(yaml, *packages, base_dir);
   if (ctx.options.arm_names) {
     try {
-      ctx.names.set_arms(ctx.options.arm_names(path));
+      ctx.names.set_arms(ctx.options.arm_names(path, robot.packages));
     } catch (const std::exception& e) {
       fail(urdf.mark, "robot URDF '" + written + "': " + e.what());
     }

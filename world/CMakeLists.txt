@@ -1,7 +1,7 @@
-# world/: the simulated world the executive acts in, pabt::world. Bullet, FCL, urdfdom, Eigen
+# world/: the simulated world the executive acts in, pabt::world. Bullet, FCL, urdfdom, Assimp, Eigen
 # and the standard library only (docs/architecture.md); the heavy headers stay inside the .cpp
 # files that need them (Bullet: physics_world.cpp, FCL: collision_scene.cpp, urdfdom:
-# robot_model.cpp).
+# robot_model.cpp, Assimp: mesh_loader.cpp).
 add_library(pabt_world
   base_path_follower.cpp
   collision_scene.cpp
@@ -11,7 +11,10 @@ add_library(pabt_world
   geometry.cpp
   joint_path_follower.cpp
   kinematics.cpp
+  link_mesh_reader.cpp
+  mesh_loader.cpp
   mover_path.cpp
+  package_resolver.cpp
   physics_world.cpp
   robot_model.cpp
   scene_validation.cpp
@@ -22,7 +25,7 @@ add_library(pabt_world
 target_include_directories(pabt_world PUBLIC $<BUILD_INTERFACE:${PABT_SOURCE_ROOT}>)
 target_link_libraries(pabt_world
   PUBLIC Eigen3::Eigen
-  PRIVATE pabt::wrapped_bullet fcl urdfdom::urdfdom_model $<BUILD_INTERFACE:pabt_options>)
+  PRIVATE pabt::wrapped_bullet fcl urdfdom::urdfdom_model assimp::assimp $<BUILD_INTERFACE:pabt_options>)
 target_compile_features(pabt_world PUBLIC cxx_std_20)
 pabt_export_library(pabt_world NAME world COMPONENT world)
 pabt_install_headers(world)

@@ -8,12 +8,14 @@
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
 #include "world/base_path_follower.hpp"
+#include "world/mesh_loader.hpp"
 #include "world/world_error.hpp"
 
 namespace pabt::world {
@@ -49,6 +51,14 @@ Geometry make_geometry(const Shape& s) {
   throw WorldError("collision scene: unknown shape type");
 }
 
+// A mesh collides as its convex hull (docs/world.md says why).
+Geometry make_convex(const CollisionMesh& mesh) {
+  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(mesh.hull_vertices.begin(),
+                                                               mesh.hull_vertices.end());
+  auto faces = std::make_shared<std::vector<int>>(mesh.hull_faces);
+  return std::make_shared<fcl::Convexd>(vertices, mesh.hull_face_count, faces);
+}
+
 /// One FCL object: a primitive of a body at a fixed offset in the body frame.
 struct Part {
   Geometry geometry;
@@ -62,7 +72,7 @@ struct Part {
     object->computeAABB();
   }
   Part(const ShapePart& p, const Eigen::Isometry3d& body_pose)
-      : Part(make_geometry(p.shape), p.local, body_pose) {}
+      : Part(p.mesh ? make_convex(*p.mesh) : make_geometry(p.shape), p.local, body_pose) {}
   void place(const Eigen::Isometry3d& body_pose) {
     object->setTransform(body_pose * local);
     object->computeAABB();
@@ -156,7 +166,7 @@ struct CollisionScene::Impl {
     for (std::size_t l = 0; l < robot.links().size(); ++l)
       for (const LinkCollision& c : robot.link(l).collisions)
         robot_parts.push_back({static_cast<int>(l), std::string(kRobotPrefix) + robot.link(l).name,
-                               Part({c.shape, c.origin}, Eigen::Isometry3d::Identity())});
+                               Part({c.shape, c.origin, c.mesh}, Eigen::Isometry3d::Identity())});
     compute_allowed_pairs();
     tree.setup();
   }

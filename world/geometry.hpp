@@ -3,6 +3,8 @@
 // Small geometric helpers shared by the world's parts (no physics, no collision library).
 
 #include <cmath>
+#include <memory>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -10,10 +12,20 @@
 
 namespace pabt::world {
 
-/// One primitive of a body, placed in the body frame.
+struct CollisionMesh;
+
+/// One primitive (or mesh) of a body, placed in the body frame.
 struct ShapePart {
-  Shape shape;
+  // A constructor rather than an aggregate, so that `{shape, local}` stays the spelling of a
+  // primitive part without a warning for the missing `mesh`.
+  ShapePart(Shape s = {}, const Eigen::Isometry3d& l = Eigen::Isometry3d::Identity(),
+            std::shared_ptr<const CollisionMesh> m = nullptr)
+      : shape(s), local(l), mesh(std::move(m)) {}
+
+  Shape shape;  ///< for a mesh, the size of its bounding box
   Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+  /// When set, the geometry is this mesh's convex hull (world/mesh_loader.hpp), not `shape`.
+  std::shared_ptr<const CollisionMesh> mesh;
 };
 
 /// A pose from a position and a yaw about the world z axis.

@@ -6,6 +6,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "world/mesh_loader.hpp"
 #include "world/world_error.hpp"
 
 namespace pabt::world {
@@ -14,6 +15,7 @@ namespace {
 // Bullet's default collision margin (4 cm) rounds off the 5 cm objects of a tabletop scene;
 // a few millimetres keeps contacts stable without visible rounding.
 constexpr btScalar kMargin = 0.004f;
+constexpr btScalar kHullMargin = 0.001f;
 
 btVector3 bt(const Eigen::Vector3d& v) {
   return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z())};
@@ -55,6 +57,21 @@ std::unique_ptr<btCollisionShape> make_shape(const Shape& s) {
   const double smallest = 0.5 * s.size.minCoeff();
   shape->setMargin(std::min(kMargin, static_cast<btScalar>(0.2 * smallest)));
   return shape;
+}
+
+// A mesh is its convex hull, as in the FCL scene. Bullet puts a hull's margin outside the
+// corners: a thin one keeps the contact surface within a millimetre of the mesh.
+std::unique_ptr<btCollisionShape> make_hull(const CollisionMesh& mesh) {
+  auto hull = std::make_unique<btConvexHullShape>();
+  for (const Eigen::Vector3d& v : mesh.hull_vertices)
+    hull->addPoint(bt(v), /*recalculateLocalAabb=*/false);
+  hull->recalcLocalAabb();
+  hull->setMargin(kHullMargin);
+  return hull;
+}
+
+std::unique_ptr<btCollisionShape> make_shape(const ShapePart& p) {
+  return p.mesh ? make_hull(*p.mesh) : make_shape(p.shape);
 }
 
 struct Body {
@@ -133,12 +150,12 @@ BodyId PhysicsWorld::add(const BodyDesc& desc) {
   body->desc = desc;
   btCollisionShape* shape = nullptr;
   if (desc.parts.size() == 1 && desc.parts.front().local.isApprox(Eigen::Isometry3d::Identity())) {
-    body->shapes.push_back(make_shape(desc.parts.front().shape));
+    body->shapes.push_back(make_shape(desc.parts.front()));
     shape = body->shapes.back().get();
   } else {
     auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
     for (const ShapePart& p : desc.parts) {
-      body->shapes.push_back(make_shape(p.shape));
+      body->shapes.push_back(make_shape(p));
       compound->addChildShape(bt(p.local), body->shapes.back().get());
     }
     shape = compound.get();

@@ -8,6 +8,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "world/link_mesh_reader.hpp"
 #include "world/world_error.hpp"
 
 namespace pabt::world {
@@ -69,8 +70,9 @@ std::string tcp_link_name(std::string_view arm) {
 /// Turns a parsed urdfdom model into a `RobotModel`, checking the conventions as it goes.
 class RobotModelBuilder {
  public:
-  RobotModelBuilder(const urdf::ModelInterface& urdf, std::filesystem::path file)
-      : urdf_(urdf), file_(std::move(file)) {}
+  RobotModelBuilder(const urdf::ModelInterface& urdf, std::filesystem::path file,
+                    const LinkMeshReader& meshes)
+      : urdf_(urdf), file_(std::move(file)), meshes_(meshes) {}
 
   RobotModel build() {
     out_.name_ = urdf_.getName();
@@ -115,12 +117,21 @@ class RobotModelBuilder {
           fail("joint '" + j->name + "': only revolute and fixed joints are supported");
       }
     }
-    for (const auto& c : l.collision_array)
-      link.collisions.push_back({shape_of(l.name, *c->geometry), to_isometry(c->origin)});
+    for (std::size_t c = 0; c < l.collision_array.size(); ++c)
+      link.collisions.push_back(collision_of(l.name, c, *l.collision_array[c]));
     const int index = static_cast<int>(out_.links_.size());
     out_.links_.push_back(std::move(link));
     for (const auto& child : l.child_links)
       add_link(*child, index);
+  }
+
+  LinkCollision collision_of(const std::string& link, std::size_t index,
+                             const urdf::Collision& c) const {
+    const Eigen::Isometry3d origin = to_isometry(c.origin);
+    if (c.geometry->type != urdf::Geometry::MESH) return {shape_of(link, *c.geometry), origin, {}};
+    const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
+    return meshes_.read(link, index, m.filename, Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z),
+                        origin);
   }
 
   Shape shape_of(const std::string& link, const urdf::Geometry& g) const {
@@ -136,7 +147,7 @@ class RobotModelBuilder {
         return Shape::cylinder(c.radius, c.length);
       }
       case urdf::Geometry::MESH:
-        fail("link '" + link + "': mesh geometry is not supported (use box, cylinder or sphere)");
+        break;  // collision_of
     }
     fail("link '" + link + "': unknown geometry type");
   }
@@ -281,10 +292,11 @@ class RobotModelBuilder {
 
   const urdf::ModelInterface& urdf_;
   std::filesystem::path file_;
+  const LinkMeshReader& meshes_;
   RobotModel out_;
 };
 
-RobotModel RobotModel::load(const std::filesystem::path& urdf) {
+RobotModel RobotModel::load(const std::filesystem::path& urdf, const PackageMap& packages) {
   std::ifstream in(urdf);
   if (!in) throw WorldError(urdf.string() + ": cannot read the file");
   std::stringstream text;
@@ -294,7 +306,9 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf) {
   if (!model)
     throw WorldError(urdf.string() + ": does not parse as URDF" +
                      (errors.empty() ? std::string() : ": " + errors));
-  return RobotModelBuilder(*model, urdf).build();
+  const LinkMeshReader meshes(
+      urdf, text.str(), PackageResolver(packages, PackageResolver::search_path_from_environment()));
+  return RobotModelBuilder(*model, urdf, meshes).build();
 }
 
 std::optional<std::size_t> RobotModel::find_link(std::string_view name) const {

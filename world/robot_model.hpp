@@ -12,12 +12,14 @@
 //   base: no joint is shared by two arms.
 // * Each gripper has a TCP (grasp point) frame: a link `<arm>_tcp` attached to `<arm>_gripper`
 //   by a fixed joint. Its x axis is the approach direction (out of the palm).
-// * Collision geometry is boxes, cylinders (along their z axis) and spheres; meshes are refused.
-//   Visual geometry is ignored. Joints are revolute or fixed, and every revolute joint belongs
+// * Collision geometry is boxes, cylinders (along their z axis), spheres and meshes (STL,
+//   COLLADA, OBJ; collided as their convex hulls, world/mesh_loader.hpp). Visual geometry is
+//   ignored. Joints are revolute or fixed, and every revolute joint belongs
 //   to an arm.
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -31,10 +33,15 @@
 
 namespace pabt::world {
 
+struct CollisionMesh;
+
 /// One collision element of a link, placed in the link frame.
 struct LinkCollision {
+  /// For a mesh: a box the size of the mesh's bounding box (not necessarily centred on the
+  /// link frame); `mesh` is then the geometry.
   Shape shape;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  std::shared_ptr<const CollisionMesh> mesh;  ///< null for a primitive
 };
 
 enum class JointType { Fixed, Revolute };
@@ -103,9 +110,11 @@ using ArmJoints = std::vector<std::vector<double>>;
 class RobotModel {
  public:
   /// Reads and checks a URDF file. Throws `WorldError` naming the file and the part at fault
-  /// when the file does not parse, a link or joint it names is missing, geometry is a mesh,
-  /// a joint type is not supported, or an arm has fewer than 3 revolute joints.
-  static RobotModel load(const std::filesystem::path& urdf);
+  /// when the file does not parse, a link or joint it names is missing, a mesh cannot be
+  /// loaded (then also its line), a joint type is not supported, or an arm has fewer than 3
+  /// revolute joints. `package://` mesh URIs are looked up in `packages`, then in
+  /// `PABT_PACKAGE_PATH` (world/package_resolver.hpp).
+  static RobotModel load(const std::filesystem::path& urdf, const PackageMap& packages = {});
 
   const std::string& name() const { return name_; }
   const std::filesystem::path& source() const { return source_; }

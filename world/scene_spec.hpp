@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,8 +87,14 @@ struct RegionSpec {
 };
 
 /// The robot: a URDF (mobile base plus arms ending in grippers) and where it starts.
+/// ROS package name → the package's folder, for `package://NAME/...` URIs in a URDF.
+using PackageMap = std::map<std::string, std::filesystem::path, std::less<>>;
+
 struct RobotSpec {
   std::filesystem::path urdf;  ///< absolute, or relative to the scenario file's folder
+  /// `robot.packages`: folders absolute (the scenario loader resolves them against the
+  /// scenario's folder). Searched before `PABT_PACKAGE_PATH` (world/package_resolver.hpp).
+  PackageMap packages;
   Pose2 start;
   /// Optional starting joint positions per arm (default: all zeros, clamped to the limits).
   std::vector<std::pair<std::string, std::vector<double>>> arm_start;

@@ -24,7 +24,7 @@ constexpr double kBoundaryThickness = 0.2;
 std::unique_ptr<RobotModel> load_robot(const SceneSpec& spec) {
   const std::filesystem::path urdf =
       spec.robot.urdf.is_absolute() ? spec.robot.urdf : spec.base_dir / spec.robot.urdf;
-  auto robot = std::make_unique<RobotModel>(RobotModel::load(urdf));
+  auto robot = std::make_unique<RobotModel>(RobotModel::load(urdf, spec.robot.packages));
   validate_scene(spec, *robot);
   return robot;
 }
@@ -32,7 +32,7 @@ std::unique_ptr<RobotModel> load_robot(const SceneSpec& spec) {
 std::vector<ShapePart> parts_of(const std::vector<LinkCollision>& collisions) {
   std::vector<ShapePart> parts;
   for (const LinkCollision& c : collisions)
-    parts.push_back({c.shape, c.origin});
+    parts.push_back({c.shape, c.origin, c.mesh});
   return parts;
 }
 

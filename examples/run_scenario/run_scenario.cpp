@@ -24,8 +24,10 @@ pabt::executive::Scenario load(const std::filesystem::path& file,
   for (const auto& p : pabt::planner::manipulation::manipulation_vocabulary()) {
     options.predicates.push_back({p.name, p.param_types});
   }
-  options.arm_names = [](const std::filesystem::path& urdf) {
-    const pabt::world::RobotModel robot = pabt::world::RobotModel::load(urdf);  // outlives the loop
+  options.arm_names = [](const std::filesystem::path& urdf,
+                         const pabt::world::PackageMap& packages) {
+    const pabt::world::RobotModel robot =
+        pabt::world::RobotModel::load(urdf, packages);  // outlives the loop
     std::vector<std::string> names;
     for (const auto& arm : robot.arms())
       names.push_back(arm.name);

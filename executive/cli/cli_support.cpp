@@ -21,8 +21,8 @@ executive::Scenario load(const std::filesystem::path& file, std::optional<std::u
   for (const auto& p : planner::manipulation::manipulation_vocabulary()) {
     options.predicates.push_back({p.name, p.param_types});
   }
-  options.arm_names = [](const std::filesystem::path& urdf) {
-    const world::RobotModel robot = world::RobotModel::load(urdf);  // outlives the loop
+  options.arm_names = [](const std::filesystem::path& urdf, const world::PackageMap& packages) {
+    const world::RobotModel robot = world::RobotModel::load(urdf, packages);  // outlives the loop
     std::vector<std::string> names;
     for (const auto& arm : robot.arms())
       names.push_back(arm.name);

@@ -23,8 +23,8 @@ Scenario shipped(const std::string& name) {
   LoadOptions options;
   for (const auto& p : planner::manipulation::manipulation_vocabulary())
     options.predicates.push_back({p.name, p.param_types});
-  options.arm_names = [](const std::filesystem::path& urdf) {
-    const world::RobotModel robot = world::RobotModel::load(urdf);
+  options.arm_names = [](const std::filesystem::path& urdf, const world::PackageMap& packages) {
+    const world::RobotModel robot = world::RobotModel::load(urdf, packages);
     std::vector<std::string> names;
     for (const auto& arm : robot.arms())
       names.push_back(arm.name);

@@ -74,7 +74,8 @@ inline std::vector<PredicateSignature> test_predicates() {
 inline LoadOptions test_options() {
   LoadOptions options;
   options.predicates = test_predicates();
-  options.arm_names = [](const std::filesystem::path& urdf) -> std::vector<std::string> {
+  options.arm_names = [](const std::filesystem::path& urdf,
+                         const world::PackageMap&) -> std::vector<std::string> {
     if (read_text(urdf).find("<robot") == std::string::npos) {
       throw std::runtime_error("no <robot> element in " + urdf.filename().string());
     }

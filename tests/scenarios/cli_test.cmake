@@ -103,6 +103,25 @@ expect_run(1 ARGS run scenarios/moving_obstacle.yaml --quiet --max-sim-time 2 OU
 # bad input → 2 with FILE:LINE:COLUMN on stderr.
 file(WRITE "${WORK}/bad.yaml" "name: bad\nrobot:\n  urdf: robots/none.urdf\ngoals: [battery_ok]\n")
 expect_run(2 ARGS run ${WORK}/bad.yaml ERR_MATCH "bad.yaml:3:9: robot URDF 'robots/none.urdf' not found")
+# A mesh the URDF asks for that cannot be had: one line naming the scenario line, the URDF line
+# of the <mesh> element and why; exit 2.
+set(mesh_urdf "${SOURCE}/scenarios/robots/mesh_arm.urdf")
+file(WRITE "${WORK}/no_package.yaml" "name: m\nrobot:\n  urdf: ${mesh_urdf}\ngoals: [battery_ok]\n")
+expect_run(2 ARGS validate ${WORK}/no_package.yaml
+           ERR_MATCH "no_package.yaml:3:9: robot URDF '[^']*': [^\n]*mesh_arm.urdf:22:17: link 'base_link': mesh 'package://pabt_mesh_arm/meshes/unit_box.stl': unknown package 'pabt_mesh_arm'")
+file(MAKE_DIRECTORY "${WORK}/pkg/pabt_mesh_arm/meshes")
+file(WRITE "${WORK}/no_mesh.yaml" "name: m\nrobot:\n  urdf: ${mesh_urdf}\n  packages: {pabt_mesh_arm: pkg/pabt_mesh_arm}\ngoals: [battery_ok]\n")
+expect_run(2 ARGS validate ${WORK}/no_mesh.yaml
+           ERR_MATCH "no_mesh.yaml:3:9: .*mesh_arm.urdf:22:17: .*unit_box.stl': mesh file not found")
+file(WRITE "${WORK}/pkg/pabt_mesh_arm/meshes/unit_box.stl" "")
+expect_run(2 ARGS validate ${WORK}/no_mesh.yaml ERR_MATCH "mesh_arm.urdf:22:17: .*the mesh file is empty")
+file(WRITE "${WORK}/bad_pkg_dir.yaml" "name: m\nrobot:\n  urdf: ${mesh_urdf}\n  packages: {pabt_mesh_arm: nowhere}\ngoals: [battery_ok]\n")
+expect_run(2 ARGS validate ${WORK}/bad_pkg_dir.yaml
+           ERR_MATCH "bad_pkg_dir.yaml:4:29: package 'pabt_mesh_arm': folder 'nowhere' not found")
+# PABT_PACKAGE_PATH: a folder that holds the package folder.
+set(ENV{PABT_PACKAGE_PATH} "/nonexistent:${SOURCE}/scenarios/robots")
+expect_run(0 ARGS validate ${WORK}/no_package.yaml)
+unset(ENV{PABT_PACKAGE_PATH})
 file(WRITE "${WORK}/typo.yaml" "name: typo\nrobot:\n  urdf: ${SOURCE}/scenarios/robots/single_arm.urdf\n  strat: {x: 0, y: 0, theta: 0}\ngoals: [battery_ok]\n")
 expect_run(2 ARGS validate ${WORK}/typo.yaml ERR_MATCH "typo.yaml:4:3: unknown key 'strat'.*did you mean 'start'")
 file(WRITE "${WORK}/goal.yaml" "name: goal\nrobot:\n  urdf: ${SOURCE}/scenarios/robots/single_arm.urdf\ngoals: [holding(hand, cube)]\n")

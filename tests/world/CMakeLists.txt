@@ -7,6 +7,8 @@ pabt_add_unit_tests(pabt_world_tests LAYER world
     faults_test.cpp
     grasping_test.cpp
     kinematics_test.cpp
+    mesh_test.cpp
+    package_resolver_test.cpp
     physics_test.cpp
     reach_test.cpp
     robot_model_test.cpp

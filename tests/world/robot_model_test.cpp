@@ -146,7 +146,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadUrdf{"not_xml.urdf", "does not parse as URDF"}, BadUrdf{"missing_link.urdf", "hand"},
         BadUrdf{"mesh.urdf",
-                "link 'hand': mesh geometry is not supported (use box, cylinder or sphere)"},
+                "mesh.urdf:24:26: link 'hand': mesh 'package://hand.stl': 'package://hand.stl' "
+                "is not of the form package://PACKAGE/PATH/TO/FILE"},
         BadUrdf{"short_arm.urdf",
                 "arm 'arm' (the chain from 'base_link' to 'arm_gripper') has 2 "
                 "revolute joint(s); an arm needs at least 3"},
@@ -200,7 +201,7 @@ TEST(SceneValidation, NamesTheScenePartAtFault) {
   s = testing::robot_scene();
   s.robot.urdf = test_data("mesh.urdf");
   EXPECT_THAT([&] { Simulation sim(s); },
-              ::testing::ThrowsMessage<WorldError>(HasSubstr("mesh geometry is not supported")));
+              ::testing::ThrowsMessage<WorldError>(HasSubstr("link 'hand': mesh 'package://hand.stl'")));
 }
 
 }  // namespace

@@ -1,0 +1,100 @@
+#include "world/mesh_loader.hpp"
+
+#include <cmath>
+#include <system_error>
+
+#include <LinearMath/btConvexHullComputer.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+#include "world/world_error.hpp"
+
+namespace pabt::world {
+namespace {
+
+// Volume below which a hull counts as flat: a 1 mm cube.
+constexpr double kMinHullVolume = 1e-9;
+
+// `transform`: the node's frame in the mesh's frame.
+void add_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& transform,
+              const Eigen::Vector3d& scale, CollisionMesh& out) {
+  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    const int first = static_cast<int>(out.vertices.size());
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D p = transform * mesh.mVertices[v];
+      out.vertices.emplace_back(scale.x() * p.x, scale.y() * p.y, scale.z() * p.z);
+    }
+    // Points and lines (which Triangulate leaves alone) carry no volume: skipped.
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      out.triangles.push_back({first + static_cast<int>(face.mIndices[0]),
+                               first + static_cast<int>(face.mIndices[1]),
+                               first + static_cast<int>(face.mIndices[2])});
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c)
+    add_node(scene, *node.mChildren[c], transform * node.mChildren[c]->mTransformation, scale, out);
+}
+
+void compute_hull(CollisionMesh& mesh) {
+  btConvexHullComputer hull;
+  hull.compute(mesh.vertices.front().data(), static_cast<int>(sizeof(Eigen::Vector3d)),
+               static_cast<int>(mesh.vertices.size()), 0.0, 0.0);
+  for (int v = 0; v < hull.vertices.size(); ++v)
+    mesh.hull_vertices.emplace_back(hull.vertices[v].x(), hull.vertices[v].y(),
+                                    hull.vertices[v].z());
+  double volume = 0.0;  // six times, from the fan of each face to the origin
+  for (int f = 0; f < hull.faces.size(); ++f) {
+    const btConvexHullComputer::Edge* start = &hull.edges[hull.faces[f]];
+    const std::size_t count_at = mesh.hull_faces.size();
+    mesh.hull_faces.push_back(0);
+    const btConvexHullComputer::Edge* e = start;
+    do {
+      mesh.hull_faces.push_back(e->getSourceVertex());
+      ++mesh.hull_faces[count_at];
+      e = e->getNextEdgeOfFace();
+    } while (e != start);
+    const auto corner = [&](int k) -> const Eigen::Vector3d& {
+      return mesh.hull_vertices[mesh.hull_faces[count_at + 1 + k]];
+    };
+    for (int k = 1; k + 1 < mesh.hull_faces[count_at]; ++k)
+      volume += corner(0).dot(corner(k).cross(corner(k + 1)));
+    ++mesh.hull_face_count;
+  }
+  if (mesh.hull_vertices.size() < 4 || std::abs(volume) / 6.0 < kMinHullVolume)
+    throw WorldError("the mesh is flat (its convex hull has no volume)");
+}
+
+}  // namespace
+
+std::shared_ptr<const CollisionMesh> load_collision_mesh(const std::filesystem::path& file,
+                                                         const Eigen::Vector3d& scale) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw WorldError("mesh file not found");
+  if (!std::filesystem::is_regular_file(file, ec)) throw WorldError("the mesh is not a file");
+  if (std::filesystem::file_size(file, ec) == 0) throw WorldError("the mesh file is empty");
+  Assimp::Importer importer;
+  const aiScene* scene =
+      importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                           aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    throw WorldError(std::string("cannot read the mesh: ") + importer.GetErrorString());
+  auto mesh = std::make_shared<CollisionMesh>();
+  mesh->source = file;
+  // The root node's transform is Assimp's turn from a file's up axis to Y-up; a URDF's mesh
+  // is in the link's frame as written (Z-up), as ROS's geometric_shapes and RViz read it.
+  add_node(*scene, *scene->mRootNode, aiMatrix4x4(), scale, *mesh);
+  if (mesh->triangles.empty()) throw WorldError("the mesh has no triangles");
+  mesh->min = mesh->max = mesh->vertices.front();
+  for (const Eigen::Vector3d& v : mesh->vertices) {
+    mesh->min = mesh->min.cwiseMin(v);
+    mesh->max = mesh->max.cwiseMax(v);
+  }
+  compute_hull(*mesh);
+  return mesh;
+}
+
+}  // namespace pabt::world
