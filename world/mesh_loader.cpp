@@ -6,6 +6,7 @@
 #include <LinearMath/btConvexHullComputer.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 
 #include "world/world_error.hpp"
