@@ -118,21 +118,24 @@ TEST(MeshRobot, CollidesLikeThePrimitiveRobot) {
   const RobotModel prim = RobotModel::load(robot_urdf("single_arm.urdf"));
   CollisionScene mesh_scene(mesh), prim_scene(prim);
   for (CollisionScene* s : {&mesh_scene, &prim_scene})
-    s->add_body("block", BodyCategory::Object, {{Shape::box(0.1, 0.1, 0.1), {}, nullptr}},
+    s->add_body("block", BodyCategory::Object, {ShapePart(Shape::box(0.1, 0.1, 0.1))},
                 make_pose({0.75, 0.0, 0.55}));
-  int agree = 0, colliding = 0;
-  for (double pitch = -1.6; pitch <= 1.6; pitch += 0.1)
-    for (double elbow = -2.4; elbow <= 2.4; elbow += 0.3) {
-      const ArmJoints q = {{0.0, pitch, elbow, 0.0}};
+  int agree = 0, colliding = 0, total = 0;
+  for (int i = -16; i <= 16; ++i)
+    for (int k = -8; k <= 8; ++k) {
+      const ArmJoints q = {{0.0, 0.1 * i, 0.3 * k, 0.0}};
       const bool m = mesh_scene.robot_config_free(Pose2{}, q);
       const bool p = prim_scene.robot_config_free(Pose2{}, q);
       agree += m == p;
+      ++total;
       colliding += !p;
     }
   // The 24-sided cylinder hull is within 1 % of the cylinder: a handful of grazing
   // configurations may differ, no more.
+  EXPECT_EQ(total, 33 * 17);
   EXPECT_GT(colliding, 20);
-  EXPECT_GE(agree, 33 * 17 - 3);
+  EXPECT_LT(colliding, total - 20);
+  EXPECT_GE(agree, total - 3);
 }
 
 }  // namespace

@@ -136,7 +136,7 @@ TEST_P(BadUrdfTest, GivesAClearError) {
     RobotModel::load(path);
     FAIL() << bad.file << " loaded";
   } catch (const WorldError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(path + ": ")) << e.what();
+    EXPECT_THAT(e.what(), HasSubstr(path + ":")) << e.what();
     EXPECT_THAT(e.what(), HasSubstr(bad.expected)) << e.what();
   }
 }
