@@ -200,8 +200,8 @@ TEST(SceneValidation, NamesTheScenePartAtFault) {
 
   s = testing::robot_scene();
   s.robot.urdf = test_data("mesh.urdf");
-  EXPECT_THAT([&] { Simulation sim(s); },
-              ::testing::ThrowsMessage<WorldError>(HasSubstr("link 'hand': mesh 'package://hand.stl'")));
+  EXPECT_THAT([&] { Simulation sim(s); }, ::testing::ThrowsMessage<WorldError>(
+                                              HasSubstr("link 'hand': mesh 'package://hand.stl'")));
 }
 
 }  // namespace
