@@ -11,6 +11,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "world/urdf_text.hpp"
+#include "world/link_mesh_reader.hpp"
 #include "world/world_error.hpp"
 
 namespace pabt::world {
@@ -103,8 +104,8 @@ std::string tcp_link_name(std::string_view arm) {
 class RobotModelBuilder {
  public:
   RobotModelBuilder(const urdf::ModelInterface& urdf, std::filesystem::path file,
-                    const UrdfText& text)
-      : urdf_(urdf), file_(std::move(file)), text_(text) {}
+                    const UrdfText& text, const LinkMeshReader& meshes)
+      : urdf_(urdf), file_(std::move(file)), text_(text), meshes_(meshes) {}
 
   RobotModel build() {
     out_.name_ = urdf_.getName();
@@ -204,10 +205,10 @@ class RobotModelBuilder {
           fail("joint '" + j->name + "': only revolute and fixed joints are supported");
       }
     }
-    for (const auto& c : l.collision_array) {
-      if (!finite(c->origin))
+    for (std::size_t c = 0; c < l.collision_array.size(); ++c) {
+      if (!finite(l.collision_array[c]->origin))
         fail_at("link", l.name, "link '" + l.name + "': a collision origin must be finite", "xyz");
-      link.collisions.push_back({shape_of(l.name, *c->geometry), to_isometry(c->origin)});
+      link.collisions.push_back(collision_of(l.name, c, *l.collision_array[c]));
     }
     const int index = static_cast<int>(out_.links_.size());
     out_.links_.push_back(std::move(link));
@@ -222,6 +223,15 @@ class RobotModelBuilder {
               "link '" + link + "': collision " + std::string(attribute) + " " + number_text(v) +
                   " must be a positive number (metres)",
               attribute);
+  }
+
+  LinkCollision collision_of(const std::string& link, std::size_t index,
+                             const urdf::Collision& c) const {
+    const Eigen::Isometry3d origin = to_isometry(c.origin);
+    if (c.geometry->type != urdf::Geometry::MESH) return {shape_of(link, *c.geometry), origin, {}};
+    const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
+    return meshes_.read(link, index, m.filename, Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z),
+                        origin);
   }
 
   Shape shape_of(const std::string& link, const urdf::Geometry& g) const {
@@ -244,7 +254,7 @@ class RobotModelBuilder {
         return Shape::cylinder(c.radius, c.length);
       }
       case urdf::Geometry::MESH:
-        fail("link '" + link + "': mesh geometry is not supported (use box, cylinder or sphere)");
+        break;  // collision_of
     }
     fail("link '" + link + "': unknown geometry type");
   }
@@ -393,10 +403,11 @@ class RobotModelBuilder {
   const urdf::ModelInterface& urdf_;
   std::filesystem::path file_;
   const UrdfText& text_;
+  const LinkMeshReader& meshes_;
   RobotModel out_;
 };
 
-RobotModel RobotModel::load(const std::filesystem::path& urdf) {
+RobotModel RobotModel::load(const std::filesystem::path& urdf, const PackageMap& packages) {
   std::ifstream in(urdf);
   if (!in) throw WorldError(urdf.string() + ": cannot read the file");
   std::stringstream read;
@@ -415,7 +426,9 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf) {
     throw WorldError(urdf.string() + (line == 0 ? "" : ":" + std::to_string(line)) +
                      ": does not parse as URDF" + (errors.empty() ? std::string() : ": " + errors));
   }
-  return RobotModelBuilder(*model, urdf, text).build();
+  const LinkMeshReader meshes(
+      urdf, text.text(), PackageResolver(packages, PackageResolver::search_path_from_environment()));
+  return RobotModelBuilder(*model, urdf, text, meshes).build();
 }
 
 std::optional<std::size_t> RobotModel::find_link(std::string_view name) const {

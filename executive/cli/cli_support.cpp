@@ -25,8 +25,9 @@ executive::Scenario load(const std::filesystem::path& file, std::optional<std::u
   }
   options.action_templates = planner::manipulation::manipulation_action_names();
   std::optional<world::RobotModel> robot;  // read once, for the arm names and the scene check
-  options.arm_names = [&robot](const std::filesystem::path& urdf) {
-    robot = world::RobotModel::load(urdf);
+  options.arm_names = [&robot](const std::filesystem::path& urdf,
+                               const world::PackageMap& packages) {
+    robot = world::RobotModel::load(urdf, packages);
     std::vector<std::string> names;
     for (const auto& arm : robot->arms())
       names.push_back(arm.name);

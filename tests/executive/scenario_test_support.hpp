@@ -76,7 +76,8 @@ inline std::vector<PredicateSignature> test_predicates() {
 inline LoadOptions test_options() {
   LoadOptions options;
   options.predicates = test_predicates();
-  options.arm_names = [](const std::filesystem::path& urdf) -> std::vector<std::string> {
+  options.arm_names = [](const std::filesystem::path& urdf,
+                         const world::PackageMap&) -> std::vector<std::string> {
     if (read_text(urdf).find("<robot") == std::string::npos) {
       throw std::runtime_error("no <robot> element in " + urdf.filename().string());
     }
@@ -92,8 +93,8 @@ inline LoadOptions library_options() {
   LoadOptions options;
   for (const auto& p : planner::manipulation::manipulation_vocabulary())
     options.predicates.push_back({p.name, p.param_types});
-  options.arm_names = [](const std::filesystem::path& urdf) {
-    const world::RobotModel robot = world::RobotModel::load(urdf);  // outlives the loop
+  options.arm_names = [](const std::filesystem::path& urdf, const world::PackageMap& packages) {
+    const world::RobotModel robot = world::RobotModel::load(urdf, packages);  // outlives the loop
     std::vector<std::string> names;
     for (const auto& arm : robot.arms())
       names.push_back(arm.name);
