@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include "executive/scenario_loader.hpp"
 #include "executive/value_ranges.hpp"
@@ -15,6 +16,53 @@ namespace pabt::executive {
 void fail(const SourceMark& mark, const std::string& message) {
   throw ScenarioError(mark, message);
 }
+
+namespace {
+
+/// Records where each document of a stream starts, and where its root node is written.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  std::vector<YAML::Mark> roots;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (roots.size() < starts.size()) roots.push_back(mark);
+  }
+};
+
+/// Where the stream's documents start, reading at most two of them. yaml-cpp 0.7's LoadAll
+/// never returns on a stream whose next token is a flow entry (a stray ','): it yields empty
+/// documents without consuming the token. So the documents are counted here, with a bound,
+/// and a document that starts where the one before it started is an error at that place.
+DocumentStarts first_documents(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts handler;
+  while (handler.starts.size() < 2 && parser.HandleNextDocument(handler)) {
+  }
+  return handler;
+}
+
+}  // namespace
 
 YamlDocument::YamlDocument(std::filesystem::path file, std::string text, YAML::Node root)
     : file_(std::move(file)), text_(std::move(text)), root_(std::move(root)) {}
@@ -41,9 +89,23 @@ YamlDocument YamlDocument::load(const std::filesystem::path& file) {
   }
   YamlDocument doc(file, buffer.str(), YAML::Node());
 
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(doc.text_);
+    const DocumentStarts documents = first_documents(doc.text_);
+    const std::vector<YAML::Mark>& starts = documents.starts;
+    if (starts.size() > 1) {
+      const YAML::Mark& second = starts[1];
+      if (second.pos == starts[0].pos) {
+        const auto at = static_cast<std::size_t>(second.pos < 0 ? 0 : second.pos);
+        fail(doc.to_source_mark(second),
+             "malformed YAML: unexpected '" +
+                 (at < doc.text_.size() ? std::string(1, doc.text_[at]) : std::string()) +
+                 "' where a document should start");
+      }
+      fail(doc.to_source_mark(documents.roots.size() > 1 ? documents.roots[1] : second),
+           "a scenario file holds one YAML document; this is a second one");
+    }
+    root = YAML::Load(doc.text_);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own message for this one is "bad file".
     fail(doc.to_source_mark(e.mark),
@@ -51,13 +113,8 @@ YamlDocument YamlDocument::load(const std::filesystem::path& file) {
   } catch (const YAML::Exception& e) {
     fail(doc.to_source_mark(e.mark), "malformed YAML: " + e.msg);
   }
-  if (documents.empty() || documents.front().IsNull()) {
-    fail({file, 1, 1}, "the scenario file is empty");
-  }
-  if (documents.size() > 1) {
-    fail(doc.mark(documents[1]), "a scenario file holds one YAML document; this is a second one");
-  }
-  doc.root_ = documents.front();
+  if (!root || root.IsNull()) fail({file, 1, 1}, "the scenario file is empty");
+  doc.root_ = root;
   return doc;
 }
 

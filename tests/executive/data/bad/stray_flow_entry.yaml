@@ -1,0 +1,2 @@
+# expect: 2:1: malformed YAML: unexpected ',' where a document should start
+,
