@@ -1,7 +1,7 @@
 #include "executive/literal_reader.hpp"
 #include "executive/section_readers.hpp"
-#include "executive/yaml_scalars.hpp"
 #include "executive/value_ranges.hpp"
+#include "executive/yaml_scalars.hpp"
 
 namespace pabt::executive {
 

@@ -3,8 +3,8 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "executive/run_watchdog.hpp"
 #include "executive/failure_class.hpp"
+#include "executive/run_watchdog.hpp"
 #include "executive/strategy.hpp"
 #include "planner/manipulation/manipulation_domain.hpp"
 

@@ -10,8 +10,8 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "world/urdf_text.hpp"
 #include "world/link_mesh_reader.hpp"
+#include "world/urdf_text.hpp"
 #include "world/world_error.hpp"
 
 namespace pabt::world {
@@ -427,7 +427,8 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf, const PackageMap&
                      ": does not parse as URDF" + (errors.empty() ? std::string() : ": " + errors));
   }
   const LinkMeshReader meshes(
-      urdf, text.text(), PackageResolver(packages, PackageResolver::search_path_from_environment()));
+      urdf, text.text(),
+      PackageResolver(packages, PackageResolver::search_path_from_environment()));
   return RobotModelBuilder(*model, urdf, text, meshes).build();
 }
 

@@ -80,9 +80,8 @@ int run_batch_command(const BatchArgs& a) {
     return kExitBadInput;
   }
   const auto shard = batch::parse_shard(a.shard);
-  auto jobs = batch::shard_jobs(
-      batch::make_jobs(files, seeds, executives, a.without_disturbances),
-      shard);
+  auto jobs =
+      batch::shard_jobs(batch::make_jobs(files, seeds, executives, a.without_disturbances), shard);
   if (a.resume && a.out == "-") {
     std::cerr << "pabt batch: --resume needs the results file: --out FILE\n";
     return kExitBadInput;

@@ -127,7 +127,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(positive_up_to(1000.0))
       ->default_str("1");
   cmd->footer(
-      "Exit code: 0 goal reached, 1 not reached (unachievable, livelock or time limit), 2 bad input.");
+      "Exit code: 0 goal reached, 1 not reached (unachievable, livelock or time limit), 2 bad "
+      "input.");
   cmd->callback([args, &exit_code] { exit_code = guarded([&] { return run(*args); }); });
 }
 
