@@ -5,20 +5,7 @@ file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(DATA "${SOURCE}/tests/scenarios/data")
 
-function(expect_run code)
-  cmake_parse_arguments(A "" "OUT_MATCH;ERR_MATCH" "ARGS" ${ARGN})
-  execute_process(COMMAND "${PABT}" ${A_ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                  ERROR_VARIABLE err WORKING_DIRECTORY "${SOURCE}")
-  if(NOT rc EQUAL code)
-    message(FATAL_ERROR "pabt ${A_ARGS}: exit ${rc}, expected ${code}\nstdout: ${out}\nstderr: ${err}")
-  endif()
-  if(A_OUT_MATCH AND NOT out MATCHES "${A_OUT_MATCH}")
-    message(FATAL_ERROR "pabt ${A_ARGS}: stdout does not match '${A_OUT_MATCH}':\n${out}")
-  endif()
-  if(A_ERR_MATCH AND NOT err MATCHES "${A_ERR_MATCH}")
-    message(FATAL_ERROR "pabt ${A_ARGS}: stderr does not match '${A_ERR_MATCH}':\n${err}")
-  endif()
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/expect_run.cmake")
 
 # ---- numbers on the command line: the flag named, never NaN, never wrapped or saturated ----
 set(quick scenarios/unachievable.yaml)

@@ -3,21 +3,7 @@
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 
-function(expect_run code)
-  cmake_parse_arguments(A "" "OUT_MATCH;ERR_MATCH" "ARGS" ${ARGN})
-  execute_process(COMMAND "${PABT}" ${A_ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                  ERROR_VARIABLE err WORKING_DIRECTORY "${SOURCE}")
-  if(NOT rc EQUAL code)
-    message(FATAL_ERROR "pabt ${A_ARGS}: exit ${rc}, expected ${code}\nstdout: ${out}\nstderr: ${err}")
-  endif()
-  if(A_OUT_MATCH AND NOT out MATCHES "${A_OUT_MATCH}")
-    message(FATAL_ERROR "pabt ${A_ARGS}: stdout does not match '${A_OUT_MATCH}':\n${out}")
-  endif()
-  if(A_ERR_MATCH AND NOT err MATCHES "${A_ERR_MATCH}")
-    message(FATAL_ERROR "pabt ${A_ARGS}: stderr does not match '${A_ERR_MATCH}':\n${err}")
-  endif()
-  set(LAST_OUT "${out}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/expect_run.cmake")
 
 # run: goal reached → 0, with the summary, DOT snapshots, trace and report written.
 expect_run(0 ARGS run scenarios/moving_obstacle.yaml --quiet --dot-dir ${WORK}/dot
