@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bt/xml_escape.hpp"
 #include "executive/dot_snapshots.hpp"
 
 namespace pabt::executive::replay {
@@ -274,26 +275,6 @@ std::string script_safe(std::string json) {
   return out;
 }
 
-std::string html_escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      default:
-        out.push_back(c);
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 std::filesystem::path three_dir() {
@@ -471,7 +452,7 @@ std::string replay_page(std::istream& trace, const std::string& trace_name, cons
             {"nodes", std::move(node_table)},  {"poses", std::move(poses)},
             {"ticks", std::move(ticks)},       {"trees", std::move(trees)},
             {"timeline", std::move(timeline)}, {"routes", std::move(routes)}};
-  std::string page = fill_template(kPageTemplate, {{"TITLE", html_escape(title)},
+  std::string page = fill_template(kPageTemplate, {{"TITLE", bt::xml_escape(title)},
                                                    {"REPLAY_CSS", std::string(kReplayCss)},
                                                    {"THREE_JS", three.three},
                                                    {"ORBIT_JS", three.orbit_controls},

@@ -3,27 +3,7 @@
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 
-function(pabt_expect code)
-  cmake_parse_arguments(A "" "OUT_MATCH;ERR_MATCH;STDOUT" "ARGS" ${ARGN})
-  if(A_STDOUT)
-    execute_process(COMMAND "${PABT}" ${A_ARGS} RESULT_VARIABLE rc OUTPUT_FILE "${A_STDOUT}"
-                    ERROR_VARIABLE err WORKING_DIRECTORY "${SOURCE}")
-    set(out "")
-  else()
-    execute_process(COMMAND "${PABT}" ${A_ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                    ERROR_VARIABLE err WORKING_DIRECTORY "${SOURCE}")
-  endif()
-  if(NOT rc EQUAL code)
-    message(FATAL_ERROR "pabt ${A_ARGS}: exit ${rc}, expected ${code}\nstdout: ${out}\nstderr: ${err}")
-  endif()
-  if(A_OUT_MATCH AND NOT out MATCHES "${A_OUT_MATCH}")
-    message(FATAL_ERROR "pabt ${A_ARGS}: stdout does not match '${A_OUT_MATCH}':\n${out}")
-  endif()
-  if(A_ERR_MATCH AND NOT err MATCHES "${A_ERR_MATCH}")
-    message(FATAL_ERROR "pabt ${A_ARGS}: stderr does not match '${A_ERR_MATCH}':\n${err}")
-  endif()
-  set(LAST_OUT "${out}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/expect_run.cmake")
 
 # The lines of a results file, with the measured fields (wall and CPU times) zeroed: two runs
 # of one job agree on everything else.
@@ -46,8 +26,8 @@ endfunction()
 set(files scenarios/moving_obstacle.yaml scenarios/example_1_1.yaml)
 
 # Serial and parallel runs give the same lines, in job order: file (sorted), then seed.
-pabt_expect(0 ARGS batch ${files} --seeds 1..3 --jobs 1 --out ${WORK}/serial.jsonl --quiet)
-pabt_expect(0 ARGS batch ${files} --seeds 1..3 --jobs 3 --out ${WORK}/parallel.jsonl)
+expect_run(0 ARGS batch ${files} --seeds 1..3 --jobs 1 --out ${WORK}/serial.jsonl --quiet)
+expect_run(0 ARGS batch ${files} --seeds 1..3 --jobs 3 --out ${WORK}/parallel.jsonl)
 read_normalized(${WORK}/serial.jsonl serial)
 read_normalized(${WORK}/parallel.jsonl parallel)
 list(LENGTH serial n)
@@ -76,7 +56,7 @@ endforeach()
 # batch: sorted by job they equal the unsharded output line for line.
 set(concatenated "")
 foreach(i 2 0 1)
-  pabt_expect(0 ARGS batch ${files} --seeds 1..3 --shard ${i}/3 --jobs 2 --out ${WORK}/shard${i}.jsonl --quiet)
+  expect_run(0 ARGS batch ${files} --seeds 1..3 --shard ${i}/3 --jobs 2 --out ${WORK}/shard${i}.jsonl --quiet)
   read_normalized(${WORK}/shard${i}.jsonl shard)
   list(LENGTH shard k)
   if(NOT k EQUAL 2)
@@ -103,9 +83,9 @@ endif()
 # measured times zeroed) give the same tables.
 write_lines(${WORK}/all.jsonl "${concatenated}")
 write_lines(${WORK}/serial_normalized.jsonl "${serial}")
-pabt_expect(0 ARGS summarize ${WORK}/all.jsonl)
+expect_run(0 ARGS summarize ${WORK}/all.jsonl)
 set(summary_shards "${LAST_OUT}")
-pabt_expect(0 ARGS summarize ${WORK}/serial_normalized.jsonl)
+expect_run(0 ARGS summarize ${WORK}/serial_normalized.jsonl)
 if(NOT summary_shards STREQUAL LAST_OUT)
   message(FATAL_ERROR "shards summarize differently:\n${summary_shards}\n---\n${LAST_OUT}")
 endif()
@@ -114,7 +94,7 @@ if(NOT LAST_OUT MATCHES "moving_obstacle +pabt +3 +100 %")
 endif()
 
 # Plots: two SVG files, their paths printed.
-pabt_expect(0 ARGS summarize ${WORK}/serial.jsonl ${WORK}/parallel.jsonl --svg ${WORK}/svg
+expect_run(0 ARGS summarize ${WORK}/serial.jsonl ${WORK}/parallel.jsonl --svg ${WORK}/svg
             OUT_MATCH "plot: [^\n]*time_to_goal.svg\nplot: [^\n]*planning_cpu.svg"
             ERR_MATCH "^$")
 foreach(svg time_to_goal planning_cpu)
@@ -147,7 +127,7 @@ regions:
   - {name: zone, min: [2, -0.3, 0], max: [2.6, 0.3, 0.3]}
 goals: [\"in_region(cube, zone)\"]
 ")
-pabt_expect(1 ARGS batch ${WORK}/bad.yaml scenarios/moving_obstacle.yaml ${WORK}/throws.yaml
+expect_run(1 ARGS batch ${WORK}/bad.yaml scenarios/moving_obstacle.yaml ${WORK}/throws.yaml
             --seeds 4 --jobs 2 --out ${WORK}/failed.jsonl ERR_MATCH "2 failed")
 file(STRINGS ${WORK}/failed.jsonl failed)
 list(LENGTH failed n)
@@ -167,7 +147,7 @@ endif()
 if(NOT throws MATCHES "\"scenario\":\"throws\".*\"outcome\":\"error\".*\"error\":\"[^\"]*throws.yaml:4:20: scene: robot.arm_start")
   message(FATAL_ERROR "throwing run's line: ${throws}")
 endif()
-pabt_expect(0 ARGS summarize ${WORK}/failed.jsonl OUT_MATCH "throws +pabt +1 +0 % +1")
+expect_run(0 ARGS summarize ${WORK}/failed.jsonl OUT_MATCH "throws +pabt +1 +0 % +1")
 
 # Both executives: every line has an outcome or an error, and the exit code says whether any
 # failed (while the baseline is not built, its runs throw).
@@ -200,9 +180,9 @@ endif()
 
 # Undisturbed twins: the same jobs with the events and faults left out (every draw kept);
 # summarize pairs them with the disturbed runs.
-pabt_expect(0 ARGS batch scenarios/slip.yaml --seeds 1 --executive both --out ${WORK}/slip.jsonl
+expect_run(0 ARGS batch scenarios/slip.yaml --seeds 1 --executive both --out ${WORK}/slip.jsonl
             --quiet)
-pabt_expect(0 ARGS batch scenarios/slip.yaml --seeds 1 --executive both --without-disturbances
+expect_run(0 ARGS batch scenarios/slip.yaml --seeds 1 --executive both --without-disturbances
             --out ${WORK}/slip_twins.jsonl --quiet)
 file(STRINGS ${WORK}/slip_twins.jsonl twins)
 list(LENGTH twins n)
@@ -215,15 +195,15 @@ foreach(line IN LISTS twins)
     message(FATAL_ERROR "not an undisturbed twin that reached the goal: ${line}")
   endif()
 endforeach()
-pabt_expect(0 ARGS summarize ${WORK}/slip.jsonl ${WORK}/slip_twins.jsonl
+expect_run(0 ARGS summarize ${WORK}/slip.jsonl ${WORK}/slip_twins.jsonl
             OUT_MATCH "extra planner checks med pabt[^\n]*\nslip +1 / 1 ")
 
 # --resume: the runs already in --out (same scenario, seed, executive, twin flag) are skipped,
 # the others appended; the lines there are kept byte for byte.
-pabt_expect(0 ARGS batch scenarios/unachievable.yaml --seeds 1..2 --jobs 1 --quiet
+expect_run(0 ARGS batch scenarios/unachievable.yaml --seeds 1..2 --jobs 1 --quiet
             --out ${WORK}/resume.jsonl)
 file(READ ${WORK}/resume.jsonl first_two)
-pabt_expect(0 ARGS batch scenarios/unachievable.yaml --seeds 1..4 --jobs 2 --resume
+expect_run(0 ARGS batch scenarios/unachievable.yaml --seeds 1..4 --jobs 2 --resume
             --out ${WORK}/resume.jsonl ERR_MATCH "resuming .*resume.jsonl: 2 of 4 runs already there")
 file(STRINGS ${WORK}/resume.jsonl resumed)
 file(READ ${WORK}/resume.jsonl resumed_text)
@@ -237,7 +217,7 @@ list(GET resumed 3 fourth)
 if(NOT third MATCHES "\"seed\":3," OR NOT fourth MATCHES "\"seed\":4,")
   message(FATAL_ERROR "--resume appended the wrong runs:\n${resumed_text}")
 endif()
-pabt_expect(0 ARGS batch scenarios/unachievable.yaml --seeds 1..4 --resume --quiet
+expect_run(0 ARGS batch scenarios/unachievable.yaml --seeds 1..4 --resume --quiet
             --out ${WORK}/resume.jsonl)
 file(STRINGS ${WORK}/resume.jsonl resumed)
 list(LENGTH resumed n)
@@ -247,7 +227,7 @@ endif()
 # A batch killed while writing a line leaves it torn: --resume cuts it off and runs it again.
 string(SUBSTRING "${third}" 0 30 torn)
 file(APPEND ${WORK}/resume.jsonl "${torn}")
-pabt_expect(0 ARGS batch scenarios/unachievable.yaml --seeds 1..5 --resume --quiet
+expect_run(0 ARGS batch scenarios/unachievable.yaml --seeds 1..5 --resume --quiet
             --out ${WORK}/resume.jsonl)
 file(STRINGS ${WORK}/resume.jsonl resumed)
 list(LENGTH resumed n)
@@ -255,39 +235,39 @@ list(GET resumed 4 fifth)
 if(NOT n EQUAL 5 OR NOT fifth MATCHES "^{\"job\":4,.*\"seed\":5,.*}$")
   message(FATAL_ERROR "--resume after a torn line:\n${resumed}")
 endif()
-pabt_expect(2 ARGS batch scenarios/unachievable.yaml --seeds 1 --resume --out -
+expect_run(2 ARGS batch scenarios/unachievable.yaml --seeds 1 --resume --out -
             ERR_MATCH "--resume needs the results file")
 file(WRITE ${WORK}/not_results.jsonl "{\"job\": 0}\n")
-pabt_expect(2 ARGS batch scenarios/unachievable.yaml --seeds 1 --resume
+expect_run(2 ARGS batch scenarios/unachievable.yaml --seeds 1 --resume
             --out ${WORK}/not_results.jsonl ERR_MATCH "not_results.jsonl:1: not a result line")
 
 # Bad command lines: exit code 2.
-pabt_expect(2 ARGS batch scenarios/moving_obstacle.yaml --seeds 5..1 --out ${WORK}/x.jsonl ERR_MATCH "first seed is above the last")
-pabt_expect(2 ARGS batch scenarios/moving_obstacle.yaml --seeds 1 --shard 3/3 --out ${WORK}/x.jsonl ERR_MATCH "0 <= I < N")
-pabt_expect(2 ARGS batch ${WORK}/no_such_folder --seeds 1 --out ${WORK}/x.jsonl ERR_MATCH "no such file or folder")
-pabt_expect(2 ARGS summarize ${WORK}/bad.yaml ERR_MATCH "bad.yaml:1: not a batch result")
+expect_run(2 ARGS batch scenarios/moving_obstacle.yaml --seeds 5..1 --out ${WORK}/x.jsonl ERR_MATCH "first seed is above the last")
+expect_run(2 ARGS batch scenarios/moving_obstacle.yaml --seeds 1 --shard 3/3 --out ${WORK}/x.jsonl ERR_MATCH "0 <= I < N")
+expect_run(2 ARGS batch ${WORK}/no_such_folder --seeds 1 --out ${WORK}/x.jsonl ERR_MATCH "no such file or folder")
+expect_run(2 ARGS summarize ${WORK}/bad.yaml ERR_MATCH "bad.yaml:1: not a batch result")
 # The results' folder is made when missing; a path that cannot be a file fails before any run.
-pabt_expect(0 ARGS batch scenarios/unachievable.yaml --seeds 1 --jobs 1 --quiet
+expect_run(0 ARGS batch scenarios/unachievable.yaml --seeds 1 --jobs 1 --quiet
             --out ${WORK}/new/folder/r.jsonl)
 if(NOT EXISTS "${WORK}/new/folder/r.jsonl")
   message(FATAL_ERROR "pabt batch did not make the folder of --out")
 endif()
-pabt_expect(2 ARGS batch scenarios/unachievable.yaml --seeds 1 --out ${WORK}/serial.jsonl/r.jsonl
+expect_run(2 ARGS batch scenarios/unachievable.yaml --seeds 1 --out ${WORK}/serial.jsonl/r.jsonl
             ERR_MATCH "serial.jsonl/r.jsonl: cannot write the results")
 
 # Generated scenarios are valid files.
-pabt_expect(0 ARGS generate rearrangement --objects 5 --seed 2 --out ${WORK}/rearrangement_5.yaml)
-pabt_expect(0 ARGS validate ${WORK}/rearrangement_5.yaml OUT_MATCH "rearrangement_5.yaml: ok")
-pabt_expect(0 ARGS generate rearrangement --objects 2 --no-mover STDOUT ${WORK}/rearrangement_2.yaml)
-pabt_expect(0 ARGS validate ${WORK}/rearrangement_2.yaml)
-pabt_expect(2 ARGS generate rearrangement --objects 0)
+expect_run(0 ARGS generate rearrangement --objects 5 --seed 2 --out ${WORK}/rearrangement_5.yaml)
+expect_run(0 ARGS validate ${WORK}/rearrangement_5.yaml OUT_MATCH "rearrangement_5.yaml: ok")
+expect_run(0 ARGS generate rearrangement --objects 2 --no-mover STDOUT ${WORK}/rearrangement_2.yaml)
+expect_run(0 ARGS validate ${WORK}/rearrangement_2.yaml)
+expect_run(2 ARGS generate rearrangement --objects 0)
 # Rows of a fixed length: 12 cubes in rows of 5 are 3 rows, so 3 bins.
-pabt_expect(0 ARGS generate rearrangement --objects 12 --row-length 5
+expect_run(0 ARGS generate rearrangement --objects 12 --row-length 5
             OUT_MATCH "--row-length 5.*12 cubes in 3 rows.*name: bin_3")
-pabt_expect(0 ARGS generate rearrangement --objects 12 --row-length 5 -o ${WORK}/rows_12.yaml)
-pabt_expect(0 ARGS validate ${WORK}/rows_12.yaml)
-pabt_expect(2 ARGS generate rearrangement --objects 12 --row-length 0)
+expect_run(0 ARGS generate rearrangement --objects 12 --row-length 5 -o ${WORK}/rows_12.yaml)
+expect_run(0 ARGS validate ${WORK}/rows_12.yaml)
+expect_run(2 ARGS generate rearrangement --objects 12 --row-length 0)
 
 foreach(sub batch summarize generate)
-  pabt_expect(0 ARGS ${sub} --help OUT_MATCH "Usage|usage|Options|OPTIONS")
+  expect_run(0 ARGS ${sub} --help OUT_MATCH "Usage|usage|Options|OPTIONS")
 endforeach()
