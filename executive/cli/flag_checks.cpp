@@ -24,6 +24,20 @@ CLI::Validator positive_up_to(double max) {
       "(0," + executive::format_number(max) + "]", "POSITIVE");
 }
 
+CLI::Validator number_in(double min, double max) {
+  const std::string bounds =
+      "[" + executive::format_number(min) + ", " + executive::format_number(max) + "]";
+  return CLI::Validator(
+      [min, max, bounds](std::string& text) -> std::string {
+        const auto v = executive::parse_real(text);
+        if (!v || !(*v >= min && *v <= max)) {
+          return "expected a number in " + bounds + ", got " + shown(text);
+        }
+        return {};
+      },
+      bounds, "NUMBER");
+}
+
 CLI::Validator integer_in(std::int64_t min, std::int64_t max) {
   const std::string range =
       "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";

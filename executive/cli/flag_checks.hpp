@@ -16,6 +16,9 @@ namespace pabt::cli {
 /// A finite decimal number in (0, max].
 CLI::Validator positive_up_to(double max);
 
+/// A finite decimal number in [min, max].
+CLI::Validator number_in(double min, double max);
+
 /// A decimal integer in [min, max].
 CLI::Validator integer_in(std::int64_t min, std::int64_t max);
 

@@ -103,7 +103,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--trace-poses-hz", args->trace_poses_hz,
                   "World-state samples per simulated second in the trace, besides those at "
                   "every action start/end, halt, event and fault (0: only those)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(number_in(0.0, executive::kMaxTickHz))
       ->default_str("5");
   cmd->add_option("--report", args->report, "Write the run report as JSON");
   cmd->add_option("--max-sim-time", args->max_sim_time, "Simulated-time limit in seconds")

@@ -12,6 +12,9 @@ set(quick scenarios/unachievable.yaml)
 expect_run(2 ARGS run ${quick} --max-sim-time nan
            ERR_MATCH "--max-sim-time: expected a number in \\(0, 1000000\\], got 'nan'")
 expect_run(2 ARGS run ${quick} --max-sim-time inf ERR_MATCH "--max-sim-time: expected")
+expect_run(2 ARGS run ${quick} --trace-poses-hz nan
+           ERR_MATCH "--trace-poses-hz: expected a number in \\[0, 1000\\], got 'nan'")
+expect_run(2 ARGS run ${quick} --trace-poses-hz inf ERR_MATCH "--trace-poses-hz: expected")
 expect_run(2 ARGS run ${quick} --max-sim-time 1e400 ERR_MATCH "--max-sim-time: expected")
 expect_run(2 ARGS run ${quick} --seed -1
            ERR_MATCH "--seed: expected an integer in \\[0, 18446744073709551615\\], got '-1'")
