@@ -21,11 +21,12 @@ const std::vector<FactForm>& fact_forms() {
       {"holding", K::Holding, {"arm"}},          {"in_region", K::InRegion, {"object"}},
       {"robot_in_region", K::RobotInRegion, {}}, {"robot_near", K::RobotNear, {"distance"}},
       {"battery_below", K::BatteryBelow, {}},    {"mover_at", K::MoverAt, {"waypoint"}},
+      {"event_fired", K::EventFired, {}},
   };
   return forms;
 }
 
-world::FactSpec read_fact(LoadContext& ctx, const Item& item) {
+world::FactSpec read_fact(LoadContext& ctx, const Item& item, const std::string& owner) {
   const YamlReader& yaml = ctx.yaml;
   std::vector<std::string> kinds;
   for (const FactForm& f : fact_forms())
@@ -80,6 +81,10 @@ world::FactSpec read_fact(LoadContext& ctx, const Item& item) {
     case K::BatteryBelow:
       fact.value = yaml.number(value, Bound::NonNegative);
       break;
+    case K::EventFired:
+      fact.event = ctx.reference(value, NameType::Event);
+      ctx.event_waits.emplace_back(owner, fact.event, value.mark);
+      break;
     case K::MoverAt: {
       fact.object = ctx.reference(value, NameType::Mover);
       const Item waypoint = m.require("waypoint");
@@ -132,8 +137,22 @@ void read_payload(LoadContext& ctx, const std::string& kind, const Item& item,
   } else if (kind == "add_object") {
     event.kind = K::AddObject;
     event.new_object = read_object(ctx, item, tags, event.name);
+    const NameRegistry::Definition* first = ctx.names.find(event.new_object.name);
+    if (first->kind == EntityKind::Object || first->defined_by != event.name) {
+      ctx.deferred_checks.push_back([&ctx, item, name = event.new_object.name] {
+        if (ctx.removed_objects.contains(name)) return;
+        ctx.yaml.fail(item, "an object named '" + name +
+                                "' is in the world and no event removes it: give the new object "
+                                "another name, or remove '" +
+                                name + "' first with a remove_object event");
+      });
+    }
   } else if (kind == "remove_object") {
     event.kind = K::RemoveObject;
+    yaml.each_option(item, [&](const Item& option) {
+      ctx.removed_objects.insert(yaml.name(option));
+      return std::string();
+    });
     event.target = ctx.reference(item, NameType::Object);
   } else if (kind == "start_mover" || kind == "stop_mover") {
     event.kind = kind == "start_mover" ? K::StartMover : K::StopMover;
@@ -166,7 +185,7 @@ world::EventSpec read_event(LoadContext& ctx, const Item& item, double battery_c
     fail(m.mark(), "event '" + event.name + "' needs a trigger: 'at: SECONDS' or 'when: FACT'");
   }
   if (at) event.at_time = yaml.number(*at, Bound::NonNegative);
-  if (when) event.when = read_fact(ctx, *when);
+  if (when) event.when = read_fact(ctx, *when, event.name);
   if (const auto delay = m.get("delay")) {
     if (!when) fail(m.key_mark("delay"), "'delay' applies to a 'when' trigger only");
     event.delay = yaml.number(*delay, Bound::NonNegative);
@@ -188,6 +207,30 @@ world::EventSpec read_event(LoadContext& ctx, const Item& item, double battery_c
   return event;
 }
 
+// An event triggered by another event's firing waits for it; each event has one trigger, so
+// the waits form chains, and a chain that comes back to its start never fires.
+void check_event_waits(const LoadContext& ctx) {
+  std::map<std::string, std::string> waits_for;
+  for (const auto& [event, other, mark] : ctx.event_waits)
+    waits_for[event] = other;
+  for (const auto& [event, other, mark] : ctx.event_waits) {
+    std::vector<std::string> chain = {event};
+    std::string at = other;
+    while (at != event && chain.size() <= waits_for.size()) {
+      chain.push_back(at);
+      const auto next = waits_for.find(at);
+      if (next == waits_for.end()) break;  // the chain ends at an event with its own trigger
+      at = next->second;
+    }
+    if (at != event) continue;
+    if (chain.size() == 1) fail(mark, "event '" + event + "' waits for itself: it can never fire");
+    std::string text = "event '" + event + "' waits for '" + chain[1] + "'";
+    for (std::size_t k = 1; k < chain.size(); ++k)
+      text += ", '" + chain[k] + "' for '" + chain[(k + 1) % chain.size()] + "'";
+    fail(mark, text + ": none of them can fire");
+  }
+}
+
 }  // namespace
 
 std::vector<world::EventSpec> read_events(LoadContext& ctx, const Item& item,
@@ -195,6 +238,7 @@ std::vector<world::EventSpec> read_events(LoadContext& ctx, const Item& item,
   std::vector<world::EventSpec> out;
   for (const Item& element : ctx.yaml.sequence(item))
     out.push_back(read_event(ctx, element, battery_capacity, tags));
+  ctx.deferred_checks.push_back([&ctx] { check_event_waits(ctx); });
   return out;
 }
 

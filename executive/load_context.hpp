@@ -5,7 +5,9 @@
 #include <cstddef>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "executive/name_registry.hpp"
@@ -23,6 +25,11 @@ struct LoadContext {
   NameRegistry names;
   /// Waypoint count of each mover, for `mover_at` facts.
   std::map<std::string, std::size_t> mover_waypoints;
+  /// Objects some `remove_object` event removes (every option of a `{choice}`).
+  std::set<std::string> removed_objects;
+  /// Events whose trigger is another event's firing (`when: {event_fired: NAME}`), with the
+  /// place of the name: checked for cycles once every event is read.
+  std::vector<std::tuple<std::string, std::string, SourceMark>> event_waits;
   /// Checks that need every definition: a name may be used before the section that defines
   /// it (goals before objects, an event's object that a later event adds).
   std::vector<std::function<void()>> deferred_checks;

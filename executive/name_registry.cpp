@@ -88,6 +88,8 @@ std::string describe(const NameRegistry::Definition& d) {
 void NameRegistry::define(const std::string& name, EntityKind kind, const SourceMark& mark,
                           std::string defined_by) {
   if (const Definition* other = find(name)) {
+    const bool object = other->kind == EntityKind::Object || other->kind == EntityKind::AddedObject;
+    if (kind == EntityKind::AddedObject && object) return;
     fail(mark, "duplicate name '" + name + "' (already used by " + describe(*other) + " at line " +
                    std::to_string(other->mark.line) + ")");
   }

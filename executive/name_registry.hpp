@@ -38,7 +38,9 @@ class NameRegistry {
     std::string defined_by;  ///< for an added object: the event that adds it
   };
 
-  /// Records a definition. Throws ScenarioError at `mark` when the name is taken.
+  /// Records a definition. Throws ScenarioError at `mark` when the name is taken, except by
+  /// an object when an event adds an object of that name (it puts an object back after an
+  /// event removed it; the loader checks that some event removes it).
   void define(const std::string& name, EntityKind kind, const SourceMark& mark,
               std::string defined_by = {});
   void add_tags(const std::vector<std::string>& tags);

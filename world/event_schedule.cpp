@@ -28,6 +28,12 @@ std::string_view event_kind_name(EventSpec::Kind kind) {
 EventSchedule::EventSchedule(std::vector<EventSpec> events)
     : events_(std::move(events)), state_(events_.size()) {}
 
+bool EventSchedule::fired(std::string_view name) const {
+  for (std::size_t i = 0; i < events_.size(); ++i)
+    if (events_[i].name == name) return state_[i].fired;
+  return false;
+}
+
 std::vector<std::size_t> EventSchedule::due(double time,
                                             const std::function<bool(const FactSpec&)>& holds) {
   std::vector<std::size_t> out;

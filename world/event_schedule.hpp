@@ -30,6 +30,10 @@ class EventSchedule {
   const EventSpec& event(std::size_t i) const { return events_.at(i); }
   std::size_t size() const { return events_.size(); }
   bool fired(std::size_t i) const { return state_.at(i).fired; }
+  /// Whether the event named `name` has fired (false for a name no event has). An event that
+  /// fires marks itself before later events of the same step are checked, so an event waiting
+  /// for an earlier one in scene order, with no delay, fires in the same step after it.
+  bool fired(std::string_view name) const;
 
  private:
   struct State {

@@ -143,11 +143,13 @@ struct FactSpec {
     RobotNear,      ///< the base is within `distance` of `object`
     BatteryBelow,   ///< battery level < `value`
     MoverAt,        ///< mover `object` has reached waypoint index `value`
+    EventFired,     ///< the event named `event` has fired
   };
   Kind kind = Kind::Holding;
   std::string object;
   std::string arm;
   std::string region;
+  std::string event;
   double distance = 0.5;
   double value = 0.0;
 };

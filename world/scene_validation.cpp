@@ -36,10 +36,12 @@ class Checker {
     }
     for (const ObjectSpec& o : spec_.objects)
       check_object(o, "object " + quote(o.name));
+    // An event may put an object back under its name after another event removed it.
     for (const EventSpec& e : spec_.events)
       if (e.kind == EventSpec::Kind::AddObject)
         check_object(e.new_object,
-                     "event " + quote(e.name) + ": new object " + quote(e.new_object.name));
+                     "event " + quote(e.name) + ": new object " + quote(e.new_object.name),
+                     /*may_reuse_object_name=*/true);
     for (const MoverSpec& m : spec_.movers) {
       claim(m.name, "mover");
       movers_.insert(m.name);
@@ -53,6 +55,8 @@ class Checker {
         fail("region " + quote(r.name) + ": min must not exceed max");
     }
     check_robot();
+    for (const EventSpec& e : spec_.events)
+      events_.insert(e.name);
     if (spec_.charger && !(spec_.charger->radius > 0.0)) fail("charger: radius must be positive");
     if (!(spec_.battery.capacity > 0.0)) fail("battery: capacity must be positive");
     for (const EventSpec& e : spec_.events)
@@ -69,8 +73,9 @@ class Checker {
     if (!names_.insert(name).second) fail(what + " " + quote(name) + ": the name is taken");
   }
 
-  void check_object(const ObjectSpec& o, const std::string& owner) {
-    claim(o.name, "object");
+  void check_object(const ObjectSpec& o, const std::string& owner,
+                    bool may_reuse_object_name = false) {
+    if (!(may_reuse_object_name && objects_.contains(o.name))) claim(o.name, "object");
     objects_.insert(o.name);
     check_shape(owner, o.shape);
     if (!(o.mass > 0.0)) fail(owner + ": mass must be positive");
@@ -122,6 +127,9 @@ class Checker {
         break;
       case K::MoverAt:
         if (!movers_.contains(f.object)) fail(owner + ": unknown mover " + quote(f.object));
+        break;
+      case K::EventFired:
+        if (!events_.contains(f.event)) fail(owner + ": unknown event " + quote(f.event));
         break;
     }
   }
@@ -178,7 +186,7 @@ class Checker {
 
   const SceneSpec& spec_;
   const RobotModel& robot_;
-  std::set<std::string, std::less<>> names_, objects_, movers_, regions_;
+  std::set<std::string, std::less<>> names_, objects_, movers_, regions_, events_;
 };
 
 }  // namespace

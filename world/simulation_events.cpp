@@ -54,6 +54,8 @@ bool Simulation::Impl::fact_holds(const FactSpec& f) const {
     case K::MoverAt:
       return movers[mover_index(f.object)].path.last_waypoint() ==
              static_cast<int>(std::lround(f.value));
+    case K::EventFired:
+      return events.fired(f.event);
   }
   return false;
 }

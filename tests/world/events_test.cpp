@@ -183,6 +183,22 @@ TEST(Events, AddObject_AddsANewObject) {
   EXPECT_NEAR(sim.object_pose("ball").translation().z(), 0.04, 0.003);
 }
 
+TEST(Events, AddObject_PutsARemovedObjectBackUnderItsName) {
+  SceneSpec s = base_scene();
+  EventSpec back = at(1.0, "put_back", EventSpec::Kind::AddObject);
+  back.new_object = ball("cube", {-1.0, 2.0, 0.5}, 0.04);
+  s.events = {at(0.5, "take", EventSpec::Kind::RemoveObject, "cube"), back};
+  Simulation sim(s);
+  EXPECT_EQ(first_report(sim).name, "take");
+  EXPECT_FALSE(sim.object_exists("cube"));
+  EXPECT_EQ(first_report(sim).description, "added 'cube' at (-1.00, 2.00, 0.50)");
+  ASSERT_TRUE(sim.object_exists("cube"));
+  EXPECT_EQ(sim.object_spec("cube").shape.type, ShapeType::Sphere) << "the new object's shape";
+  EXPECT_TRUE(sim.collision_scene().has_body("cube"));
+  sim.advance(1.0);
+  EXPECT_NEAR(sim.object_pose("cube").translation().x(), -1.0, 1e-3);
+}
+
 TEST_F(HeldEvents, RemoveObject_RemovesIt_EvenFromTheHand) {
   SceneSpec s = held_scene();
   s.events = {at(0.5, "vanish", EventSpec::Kind::RemoveObject, "cube")};
@@ -317,6 +333,37 @@ TEST(FactEvents, RobotNearBatteryBelowAndRobotInRegionTrigger) {
   EXPECT_NEAR(fired[1].second, 3.0, 0.01) << "after 1.5 m";
   EXPECT_EQ(fired[2].first, "arrived");
   EXPECT_NEAR(fired[2].second, 2.4 + 4.0 + 0.6, 0.01) << "at x = 1.5, the zone's edge";
+}
+
+TEST(FactEvents, EventFiredTriggersAnotherEvent) {
+  SceneSpec s = base_scene();
+  FactSpec removed;
+  removed.kind = FactSpec::Kind::EventFired;
+  removed.event = "take";
+  EventSpec back = when(removed, 2.0, "put_back", EventSpec::Kind::AddObject);
+  back.new_object = ball("cube", {-1.0, 2.0, 0.5}, 0.04);
+  FactSpec put_back;
+  put_back.kind = FactSpec::Kind::EventFired;
+  put_back.event = "put_back";
+  EventSpec drain = when(put_back, 0.0, "drain", EventSpec::Kind::SetBattery);
+  drain.value = 5.0;
+  // Listed before the event it waits for: it fires one step after it.
+  s.events = {drain, at(0.5, "take", EventSpec::Kind::RemoveObject, "cube"), back};
+  Simulation sim(s);
+  std::vector<std::pair<std::string, double>> fired;
+  while (fired.size() < 3 && sim.time() < 5.0) {
+    sim.step();
+    for (const Report& r : sim.drain_reports())
+      fired.emplace_back(r.name, r.time);
+  }
+  ASSERT_EQ(fired.size(), 3u);
+  EXPECT_EQ(fired[0].first, "take");
+  EXPECT_EQ(fired[1].first, "put_back");
+  EXPECT_NEAR(fired[1].second, fired[0].second + 2.0, sim.step_size() + 1e-9);
+  EXPECT_EQ(fired[2].first, "drain");
+  EXPECT_NEAR(fired[2].second, fired[1].second + sim.step_size(), 1e-9);
+  EXPECT_EQ(sim.battery_level(), 5.0);
+  EXPECT_TRUE(sim.object_exists("cube"));
 }
 
 TEST(FactEvents, MoverAtWaypointTriggers) {
