@@ -41,7 +41,9 @@ set_tests_properties(cli.generated_scenes PROPERTIES LABELS scenario TIMEOUT 300
 add_test(NAME cli.bad_input
   COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_input -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cli_test.cmake)
-set_tests_properties(cli.bad_input PROPERTIES LABELS scenario TIMEOUT 120)
+# Labelled `sanitize` too: CI runs it under AddressSanitizer + UBSan with the unit tests, so
+# memory errors on hostile command lines and files fail CI, not only wrong messages.
+set_tests_properties(cli.bad_input PROPERTIES LABELS "scenario;sanitize" TIMEOUT 120)
 # The replay page from the command line: run --html, replay, batch --html-dir (about 10 s).
 add_test(NAME cli.replay
   COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
