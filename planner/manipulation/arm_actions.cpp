@@ -161,7 +161,7 @@ std::optional<Eigen::Vector3d> PutDownAction::free_spot(const world::Pose2& base
     const Eigen::Vector2d at = pose.translation().head<2>();
     return (at - base.position()).norm() >= 0.4 &&
            ctx_.distance_to_routes(at) >= ctx_.params().put_down_clearance &&
-           scene.shape_free(shape, pose, ignore) &&
+           (!also_clear_ || also_clear_(at)) && scene.shape_free(shape, pose, ignore) &&
            ctx_.plan_release(arm_, pose.translation(), base).has_value();
   };
   PlacementOptions options;

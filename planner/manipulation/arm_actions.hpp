@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "planner/manipulation/world_action.hpp"
@@ -53,8 +54,16 @@ class PlaceAction final : public WorldAction {
 /// way through), it first drives a short way to a base pose from which there is one.
 class PutDownAction final : public WorldAction {
  public:
-  PutDownAction(ManipulationContext& ctx, std::size_t arm, std::string object)
-      : WorldAction(ctx), arm_(arm), object_(std::move(object)) {}
+  /// A further test of a candidate spot (the object's centre on the floor, world frame): what
+  /// else it must keep clear of (MakeRoom: the placement it empties and every region).
+  using SpotFilter = std::function<bool(const Eigen::Vector2d& centre)>;
+
+  PutDownAction(ManipulationContext& ctx, std::size_t arm, std::string object,
+                SpotFilter also_clear = {})
+      : WorldAction(ctx),
+        arm_(arm),
+        object_(std::move(object)),
+        also_clear_(std::move(also_clear)) {}
 
  private:
   std::vector<Step> script() override;
@@ -66,6 +75,7 @@ class PutDownAction final : public WorldAction {
   std::optional<Route> detour_to_a_free_spot();
   std::size_t arm_;
   std::string object_;
+  SpotFilter also_clear_;
 };
 
 /// Samples a free placement of `object`'s shape in `region` (FCL, leaving out the object

@@ -41,6 +41,9 @@ struct DomainParams {
   double lift_height = 0.10;        ///< metres above a grasp or placement, after it
   int placement_tries = 300;
   double put_down_clearance = 0.45;  ///< metres kept between a put-down object and any route
+  /// Metres between the placement a MakeRoom empties and where it puts the occupant: the base
+  /// stands 0.3–0.8 m from a placement to reach it, and the occupant must not take that room.
+  double make_room_clearance = 0.6;
 
   // Pushing.
   double push_distance = 0.55;  ///< metres the base drives through a pushed object

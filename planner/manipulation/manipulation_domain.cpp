@@ -5,6 +5,7 @@
 
 #include "planner/manipulation/arm_actions.hpp"
 #include "planner/manipulation/base_actions.hpp"
+#include "planner/manipulation/make_room.hpp"
 
 namespace pabt::planner::manipulation {
 
@@ -66,6 +67,12 @@ void add_predicates(Domain& d, ManipulationContext& ctx) {
     } else if (n == "path_clear") {
       def.bind = [&ctx](const Literal& l) {
         return [&ctx, place = l.args[0]] { return !ctx.route_blocker(place).has_value(); };
+      };
+    } else if (n == "room_for") {
+      def.bind = [&ctx](const Literal& l) {
+        return [&ctx, obj = l.args[0], placement = l.args[1]] {
+          return room_for(ctx, obj, placement);
+        };
       };
     } else if (n == "battery_ok") {
       // With hysteresis: once the level has dropped below the low threshold, the battery is
@@ -188,18 +195,26 @@ ActionTemplate place(ManipulationContext& ctx) {
             std::vector<ActionInstance> out;
             for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
               const std::string& arm = ctx.sim().robot().arm(a).name;
-              const auto pose = sample_free_placement(ctx, obj, *region, &why_not);
+              auto pose = sample_free_placement(ctx, obj, *region, &why_not);
+              // Where only objects leave no room, the placement is bound where the object
+              // fits once they are gone, and `room_for` (achieved by MakeRoom) comes first: the
+              // occupants are carried off before the object is picked, while the hand is free.
+              const bool make_room = !pose;
+              std::string room_why_not;
+              if (make_room) pose = sample_placement_making_room(ctx, obj, *region, &room_why_not);
               if (!pose) {
                 why_not = "no collision-free placement of '" + obj + "' fits in '" + region_name +
-                          "': " + why_not;
+                          "': " + why_not + "; " + room_why_not;
                 return {};
               }
               Place p{PlaceKind::Placement, "", region_name, *pose, {}};
               const std::string spot = ctx.places().bind(std::move(p), region_name);
+              std::vector<Literal> pre{lit("arm_ok", {arm}), lit("holding", {arm, obj}),
+                                       lit("reachable", {arm, spot})};
+              if (make_room) pre.insert(pre.begin(), lit("room_for", {obj, spot}));
               out.push_back({"Place(" + arm + ", " + obj + ", " + spot + ")",
                              "Place",
-                             {lit("arm_ok", {arm}), lit("holding", {arm, obj}),
-                              lit("reachable", {arm, spot})},
+                             std::move(pre),
                              {lit("in_region", {obj, region_name}), lit("hand_empty", {arm})},
                              {lit("holding", {arm, obj})},
                              2.0 + 0.1 * static_cast<double>(a),
@@ -410,6 +425,9 @@ std::vector<PredicateInfo> manipulation_vocabulary() {
       {"reachable", {"arm", "place"}, "the arm reaches the place from where the base is"},
       {"robot_at", {"place"}, "the base is at the place (a bound pose, the charger, a region)"},
       {"path_clear", {"place"}, "nothing movable stands on the rest of the route to the place"},
+      {"room_for",
+       {"object", "place"},
+       "no other object rests where the object goes at the bound placement"},
       {"battery_ok", {}, "the battery is above the low threshold (after a drop below it: full)"},
       {"arm_ok", {"arm"}, "the arm is not broken"},
       {"absent", {"object"}, "the object is not in the world"},
@@ -417,15 +435,15 @@ std::vector<PredicateInfo> manipulation_vocabulary() {
 }
 
 std::vector<std::string> manipulation_action_names() {
-  return {"MoveTo",    "Pick",      "PickSide",       "Place", "PutDown",
-          "MoveAside", "PushAside", "WaitUntilClear", "GoTo",  "Recharge"};
+  return {"MoveTo",    "Pick",     "PickSide",       "Place", "PutDown", "MoveAside",
+          "PushAside", "MakeRoom", "WaitUntilClear", "GoTo",  "Recharge"};
 }
 
 Domain make_manipulation_domain(ManipulationContext& ctx) {
   Domain d;
   add_predicates(d, ctx);
   for (auto make_template : {move_to, pick_top, pick_side, place, put_down, move_aside, push_aside,
-                             wait_until_clear, go_to, recharge}) {
+                             make_room_template, wait_until_clear, go_to, recharge}) {
     d.add_template(make_template(ctx));
   }
   return d;

@@ -94,7 +94,7 @@ TEST_F(DomainFixture, PredicatesReadTheWorld) {
   EXPECT_FALSE(holds("absent(cube)"));
   EXPECT_FALSE(holds("robot_at(charger)"));
   EXPECT_FALSE(holds("path_clear(zone)")) << "no route to the zone has been bound";
-  EXPECT_EQ(manipulation_vocabulary().size(), 9u);
+  EXPECT_EQ(manipulation_vocabulary().size(), 10u);
   EXPECT_THROW(domain.bind(parse_literal("holding(arm)")), std::invalid_argument);
 }
 
