@@ -111,9 +111,18 @@ std::optional<Eigen::Isometry3d> sample_placement_making_room(ManipulationContex
   return samples.values[best];
 }
 
+bool clear_of_emptied_placements(const ManipulationContext& ctx, const Eigen::Vector2d& centre) {
+  const auto& bound = ctx.places().bound();
+  return std::none_of(bound.begin(), bound.end(), [&](const auto& entry) {
+    const Place& p = entry.second;
+    return p.room_made &&
+           (centre - p.pose.translation().head<2>()).norm() < ctx.params().make_room_clearance;
+  });
+}
+
 bool keeps_room_clear(const ManipulationContext& ctx, const std::string& occupant,
-                      const Eigen::Vector3d& emptied, const Eigen::Vector2d& centre) {
-  if ((centre - emptied.head<2>()).norm() < ctx.params().make_room_clearance) return false;
+                      const Eigen::Vector2d& centre) {
+  if (!clear_of_emptied_placements(ctx, centre)) return false;
   const Eigen::Vector3d& size = ctx.sim().object_spec(occupant).shape.size;
   const double r = 0.5 * std::hypot(size.x(), size.y());
   return std::none_of(ctx.sim().spec().regions.begin(), ctx.sim().spec().regions.end(),
@@ -139,13 +148,12 @@ ActionTemplate make_room_template(ManipulationContext& ctx) {
               why_not = "nothing rests where '" + object + "' goes at '" + placement + "'";
               return {};
             }
-            const Eigen::Vector3d emptied = p->pose.translation();
             std::vector<ActionInstance> out;
             for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
               const std::string& arm = ctx.sim().robot().arm(a).name;
-              PutDownAction::SpotFilter clear = [&ctx, occupant = *occupant,
-                                                 emptied](const Eigen::Vector2d& centre) {
-                return keeps_room_clear(ctx, occupant, emptied, centre);
+              PutDownAction::SpotFilter clear = [&ctx,
+                                                 occupant = *occupant](const Eigen::Vector2d& c) {
+                return keeps_room_clear(ctx, occupant, c);
               };
               out.push_back(
                   {"MakeRoom(" + arm + ", " + *occupant + ", " + object + ", " + placement + ")",

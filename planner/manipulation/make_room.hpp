@@ -35,16 +35,23 @@ std::optional<Eigen::Isometry3d> sample_placement_making_room(ManipulationContex
                                                               const world::RegionSpec& region,
                                                               std::string* why_not = nullptr);
 
-/// Whether a put-down at `centre` (on the floor) of `occupant` blocks nothing a MakeRoom must
-/// keep free: it stays `DomainParams::make_room_clearance` away from the placement it empties
-/// (`emptied`), so that the base can still stand there and reach it, and its footprint lies
-/// outside every region, where other objects may be bound to go.
+/// Whether a put-down of `object` at `centre` (on the floor, world frame) keeps clear of every
+/// placement bound to be emptied (`Place::room_made`): `DomainParams::make_room_clearance`
+/// from its centre, so that nothing carried off or put down lands back in the way, and the base
+/// can still stand there to reach it. Every PutDown, MoveAside and MakeRoom asks it.
+bool clear_of_emptied_placements(const ManipulationContext& ctx, const Eigen::Vector2d& centre);
+
+/// Where a MakeRoom may put `occupant` down: clear of the emptied placements, and with its
+/// footprint outside every region, where other objects may be bound to go.
 bool keeps_room_clear(const ManipulationContext& ctx, const std::string& occupant,
-                      const Eigen::Vector3d& emptied, const Eigen::Vector2d& centre);
+                      const Eigen::Vector2d& centre);
 
 /// `MakeRoom(arm, occupant, object, placement)`: achieves `room_for(object, placement)` by
 /// carrying the occupant (held: `holding(arm, occupant)`) to a free floor spot within reach
 /// that keeps clear of the routes, of the placement and of every region (`keeps_room_clear`).
+/// `room_for` comes true as soon as the occupant is lifted; a MakeRoom preempted then leaves
+/// the occupant in the hand, and the PutDown that empties the hand keeps clear of the
+/// placement too.
 ActionTemplate make_room_template(ManipulationContext& ctx);
 
 }  // namespace pabt::planner::manipulation

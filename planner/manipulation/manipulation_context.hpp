@@ -119,6 +119,7 @@ class ManipulationContext {
   const DomainParams& params() const { return params_; }
   std::mt19937_64& rng() { return rng_; }
   PlaceRegistry& places() { return places_; }
+  const PlaceRegistry& places() const { return places_; }
   MotionStats& stats() { return stats_; }
   const MotionStats& stats() const { return stats_; }
 

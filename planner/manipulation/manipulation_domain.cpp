@@ -208,6 +208,7 @@ ActionTemplate place(ManipulationContext& ctx) {
                 return {};
               }
               Place p{PlaceKind::Placement, "", region_name, *pose, {}};
+              p.room_made = make_room;
               const std::string spot = ctx.places().bind(std::move(p), region_name);
               std::vector<Literal> pre{lit("arm_ok", {arm}), lit("holding", {arm, obj}),
                                        lit("reachable", {arm, spot})};
@@ -228,6 +229,13 @@ ActionTemplate place(ManipulationContext& ctx) {
           lit("in_region", {"object", "region"})};
 }
 
+// What a PutDown or MoveAside keeps clear of besides the routes: the placements a MakeRoom
+// empties, so that an occupant whose MakeRoom was preempted once it was lifted (room_for then
+// holds) is not put back where it stood.
+PutDownAction::SpotFilter away_from_emptied(const ManipulationContext& ctx) {
+  return [&ctx](const Eigen::Vector2d& centre) { return clear_of_emptied_placements(ctx, centre); };
+}
+
 ActionTemplate put_down(ManipulationContext& ctx) {
   return {"PutDown",
           {"hand_empty"},
@@ -246,7 +254,7 @@ ActionTemplate put_down(ManipulationContext& ctx) {
                      {lit("hand_empty", {arm})},
                      {lit("holding", {arm, *held})},
                      1.0,
-                     make<PutDownAction>(std::ref(ctx), *a, *held),
+                     make<PutDownAction>(std::ref(ctx), *a, *held, away_from_emptied(ctx)),
                      {arm, *held}}};
           },
           "Put what the arm holds down on the floor nearby, clear of the robot's routes.",
@@ -287,7 +295,7 @@ ActionTemplate move_aside(ManipulationContext& ctx) {
                              {lit("path_clear", {place}), lit("hand_empty", {arm})},
                              {lit("holding", {arm, b->body})},
                              4.0 + 0.1 * static_cast<double>(a),
-                             make<PutDownAction>(std::ref(ctx), a, b->body),
+                             make<PutDownAction>(std::ref(ctx), a, b->body, away_from_emptied(ctx)),
                              {arm, b->body, place}});
             }
             return out;

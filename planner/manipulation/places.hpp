@@ -29,6 +29,9 @@ struct Place {
   std::string entity;  ///< Object: the object; Region/Placement: the region; BasePose: the object
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< Placement: the object's centre
   world::Pose2 base;                                       ///< BasePose
+  /// Placement: bound where other objects rested, to be emptied by MakeRoom first. Put-downs
+  /// keep clear of it, so that nothing carried off is put back in the way.
+  bool room_made = false;
 };
 
 /// The named places the domain's literals refer to. Scene places are looked up by their own
@@ -41,6 +44,8 @@ class PlaceRegistry {
   std::string bind(Place place, const std::string& stem, bool unique_stem = false);
   Place* find(std::string_view name);
   const Place* find(std::string_view name) const;
+  /// Every bound place, by name.
+  const std::map<std::string, Place, std::less<>>& bound() const { return bound_; }
 
  private:
   std::map<std::string, Place, std::less<>> bound_;

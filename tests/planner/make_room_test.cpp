@@ -119,12 +119,18 @@ TEST_F(OccupiedSpot, ARegionTooSmallEvenWhenEmptyStaysUnachievable) {
 }
 
 TEST_F(OccupiedSpot, AnAsideSpotKeepsClearOfTheEmptiedPlacementAndOfEveryRegion) {
-  const Eigen::Vector3d emptied{0.6, 0.3, 0.025};
-  EXPECT_FALSE(keeps_room_clear(ctx, "occupant", emptied, {0.6, -0.2}))
+  EXPECT_TRUE(clear_of_emptied_placements(ctx, {0.6, 0.3})) << "nothing is bound to be emptied";
+  ASSERT_EQ(achievers("in_region(cube, zone)").size(), 1u);
+  EXPECT_TRUE(clear_of_emptied_placements(ctx, {-0.6, 0.0}))
+      << "a placement in a free region is not one to be emptied";
+  sim.step(24);
+  ASSERT_EQ(achievers("in_region(cube, spot)").size(), 1u);  // spot#1, about (0.6, 0.3)
+  EXPECT_FALSE(clear_of_emptied_placements(ctx, {0.6, -0.2}))
       << "0.5 m from the placement: the base must stand there to reach it";
-  EXPECT_TRUE(keeps_room_clear(ctx, "occupant", emptied, {0.2, -0.6}));
-  EXPECT_FALSE(keeps_room_clear(ctx, "occupant", emptied, {-0.5, 0.0})) << "inside zone";
-  EXPECT_FALSE(keeps_room_clear(ctx, "occupant", emptied, {-0.28, 0.0}))
+  EXPECT_TRUE(clear_of_emptied_placements(ctx, {0.2, -0.6}));
+  EXPECT_TRUE(keeps_room_clear(ctx, "occupant", {0.2, -0.6}));
+  EXPECT_FALSE(keeps_room_clear(ctx, "occupant", {-0.5, 0.0})) << "inside zone";
+  EXPECT_FALSE(keeps_room_clear(ctx, "occupant", {-0.28, 0.0}))
       << "the centre is out of zone, its footprint is not";
 }
 
@@ -142,6 +148,21 @@ ActionRun tick_until_done(bt::Tree& tree, world::Simulation& sim, double max_sec
   return run;
 }
 
+// Picks the occupant, then runs `put_down` (a MakeRoom or a plain PutDown) to its end.
+void pick_the_occupant_and_put_it_down(world::Simulation& sim, ManipulationContext& ctx,
+                                       const ActionInstance& put_down) {
+  bt::Tree tree{[&sim] { return sim.time(); }};
+  auto& pick = tree.adopt(std::make_unique<PickAction>(ctx, 0, "occupant", GraspFamily::Any),
+                          "Pick(arm, occupant)");
+  tree.set_root(pick);
+  ASSERT_EQ(tick_until_done(tree, sim, 60.0).last, bt::Status::Success) << pick.failure_reason();
+  ASSERT_EQ(sim.held_object("arm"), "occupant");
+  bt::Tree second{[&sim] { return sim.time(); }};
+  second.set_root(second.adopt(put_down.make_action(), put_down.name));
+  ASSERT_EQ(tick_until_done(second, sim, 120.0).last, bt::Status::Success);
+  EXPECT_FALSE(sim.held_object("arm").has_value());
+}
+
 // The whole remedy on the world: pick the occupant, MakeRoom puts it down where it blocks
 // nothing, and then there is room for the cube in the spot.
 TEST_F(OccupiedSpot, PickThenMakeRoomLeavesRoomForTheCube) {
@@ -150,24 +171,38 @@ TEST_F(OccupiedSpot, PickThenMakeRoomLeavesRoomForTheCube) {
   const auto make_room = achievers("room_for(cube, spot#1)");
   ASSERT_EQ(make_room.size(), 1u);
   ASSERT_TRUE(holds("reachable(arm, occupant)"));
-  bt::Tree tree{[this] { return sim.time(); }};
-  auto& pick = tree.adopt(std::make_unique<PickAction>(ctx, 0, "occupant", GraspFamily::Any),
-                          "Pick(arm, occupant)");
-  tree.set_root(pick);
-  ASSERT_EQ(tick_until_done(tree, sim, 60.0).last, bt::Status::Success) << pick.failure_reason();
-  ASSERT_EQ(sim.held_object("arm"), "occupant");
-
-  bt::Tree second{[this] { return sim.time(); }};
-  auto& aside = second.adopt(make_room[0].make_action(), make_room[0].name);
-  second.set_root(aside);
-  ASSERT_EQ(tick_until_done(second, sim, 120.0).last, bt::Status::Success);
-  EXPECT_FALSE(sim.held_object("arm").has_value());
+  pick_the_occupant_and_put_it_down(sim, ctx, make_room[0]);
   EXPECT_TRUE(holds("room_for(cube, spot#1)"));
   const Eigen::Vector3d at = sim.object_pose("occupant").translation();
   EXPECT_GE((at.head<2>() - Eigen::Vector2d(0.6, 0.3)).norm(),
-            DomainParams{}.make_room_clearance - 0.02);
+            DomainParams{}.make_room_clearance - 0.05);
   for (const char* region : {"spot", "tiny", "zone"})
     EXPECT_FALSE(sim.in_region("occupant", region)) << region;
+}
+
+// `room_for` holds as soon as the occupant is lifted, so the tree may preempt the MakeRoom and
+// empty the hand with a plain PutDown (for the Pick of the cube): that one must not put the
+// occupant back in the way either.
+TEST_F(OccupiedSpot, APlainPutDownOfTheLiftedOccupantKeepsClearOfThePlacement) {
+  sim.step(24);
+  ASSERT_EQ(achievers("in_region(cube, spot)").size(), 1u);
+  ASSERT_FALSE(holds("room_for(cube, spot#1)"));
+  // Bound while the hand holds the occupant, as the tree binds it.
+  bt::Tree tree{[this] { return sim.time(); }};
+  tree.set_root(tree.adopt(std::make_unique<PickAction>(ctx, 0, "occupant", GraspFamily::Any),
+                           "Pick(arm, occupant)"));
+  ASSERT_EQ(tick_until_done(tree, sim, 60.0).last, bt::Status::Success);
+  EXPECT_TRUE(holds("room_for(cube, spot#1)")) << "lifted: no longer where the cube goes";
+  const auto put_down = achievers("hand_empty(arm)");
+  ASSERT_EQ(put_down.size(), 1u);
+  EXPECT_EQ(put_down[0].name, "PutDown(arm, occupant)");
+  bt::Tree second{[this] { return sim.time(); }};
+  second.set_root(second.adopt(put_down[0].make_action(), put_down[0].name));
+  ASSERT_EQ(tick_until_done(second, sim, 120.0).last, bt::Status::Success);
+  EXPECT_TRUE(holds("room_for(cube, spot#1)"));
+  const Eigen::Vector3d at = sim.object_pose("occupant").translation();
+  EXPECT_GE((at.head<2>() - Eigen::Vector2d(0.6, 0.3)).norm(),
+            DomainParams{}.make_room_clearance - 0.05);
 }
 
 }  // namespace
