@@ -305,6 +305,10 @@ std::string why_false(const planner::Literal& l, const world::Simulation& sim,
     return s;
   }
   if (l.predicate == "hand_empty" && a.size() == 1) return held_text(a[0]);
+  if (l.predicate == "not_held" && a.size() == 1) {
+    const auto holder = sim.holding_arm(a[0]);
+    return holder ? *holder + " holds " + a[0] : std::string();
+  }
   if (l.predicate == "in_region" && a.size() == 2) {
     if (!sim.object_exists(a[0])) return a[0] + " is not in the world";
     std::string s = a[0] + " is at " + position_text(sim.object_pose(a[0]).translation());

@@ -64,6 +64,11 @@ std::vector<WorldAction::Step> PickAction::script() {
       return *held == object_ ? StepResult::done()
                               : StepResult::fail("'" + arm_name + "' holds '" + *held + "'");
     }
+    // The planner's `not_held` keeps such a grasp out of its plans; an action from a
+    // hand-written tree is refused here rather than closing two grippers on one object.
+    if (const auto holder = ctx_.sim().holding_arm(object_); holder) {
+      return StepResult::fail("'" + *holder + "' holds '" + object_ + "'");
+    }
     *plan = ctx_.plan_grasp(arm_, object_, ctx_.sim().base_pose(), family_, skip_);
     if (!*plan && skip_ > 0)
       *plan = ctx_.plan_grasp(arm_, object_, ctx_.sim().base_pose(), family_);

@@ -87,6 +87,10 @@ void add_predicates(Domain& d, ManipulationContext& ctx) {
       def.bind = [&sim](const Literal& l) {
         return [&sim, obj = l.args[0]] { return !sim.object_exists(obj); };
       };
+    } else if (n == "not_held") {
+      def.bind = [&sim](const Literal& l) {
+        return [&sim, obj = l.args[0]] { return !sim.holding_arm(obj).has_value(); };
+      };
     }
     d.add_predicate(std::move(def));
   }
@@ -99,6 +103,26 @@ std::optional<std::size_t> arm_of(ManipulationContext& ctx, const std::string& a
   const auto a = ctx.arm_index(arm);
   if (!a) why_not = "the robot has no arm '" + arm + "'";
   return a;
+}
+
+// With more than one arm, an object that one hand holds is out of the other hands' reach: a
+// grasp needs `not_held(object)`, which nothing achieves (a hand-over would be a plan of its
+// own), so an arm's Pick alternatives fail at once, before their MoveTo, while the other hand
+// holds the object, and the fallback moves on to that hand's alternative instead of driving
+// the robot (and the held object) to where the empty hand "reaches" it. Pick makes the literal
+// false and every release (Place, PutDown, MoveAside) true again, so the replanning baseline's
+// search sees it too. With one arm, `holding(arm, object)` failing already says that no hand
+// holds the object: the literal is left out and the single-arm domain stays as it was.
+bool objects_pass_between_hands(ManipulationContext& ctx) {
+  return ctx.sim().robot().arms().size() > 1;
+}
+
+// The adds of an action that lets go of `object`: `adds`, and `not_held(object)` where that
+// literal is part of the domain.
+std::vector<Literal> released(ManipulationContext& ctx, const std::string& object,
+                              std::vector<Literal> adds) {
+  if (objects_pass_between_hands(ctx)) adds.push_back(lit("not_held", {object}));
+  return adds;
 }
 
 double route_length(const Route& r) {
@@ -149,11 +173,18 @@ ActionTemplate pick(ManipulationContext& ctx, GraspFamily family) {
               why_not = "'" + obj + "' is not in the world";
               return {};
             }
+            std::vector<Literal> pre{lit("arm_ok", {arm}), lit("hand_empty", {arm})};
+            std::vector<Literal> deletes{lit("hand_empty", {arm}), lit("in_region", {obj, "*"})};
+            if (objects_pass_between_hands(ctx)) {
+              pre.push_back(lit("not_held", {obj}));
+              deletes.push_back(lit("not_held", {obj}));
+            }
+            pre.push_back(lit("reachable", {arm, obj}));
             return {{type + "(" + arm + ", " + obj + ")",
                      type,
-                     {lit("arm_ok", {arm}), lit("hand_empty", {arm}), lit("reachable", {arm, obj})},
+                     std::move(pre),
                      {lit("holding", {arm, obj})},
-                     {lit("hand_empty", {arm}), lit("in_region", {obj, "*"})},
+                     std::move(deletes),
                      base_cost + 0.1 * static_cast<double>(*a),
                      make<PickAction>(std::ref(ctx), *a, obj, family),
                      {arm, obj}}};
@@ -196,11 +227,12 @@ ActionTemplate place(ManipulationContext& ctx) {
               }
               Place p{PlaceKind::Placement, "", region_name, *pose, {}};
               const std::string spot = ctx.places().bind(std::move(p), region_name);
+              const Literal lands = lit("in_region", {obj, region_name});
               out.push_back({"Place(" + arm + ", " + obj + ", " + spot + ")",
                              "Place",
                              {lit("arm_ok", {arm}), lit("holding", {arm, obj}),
                               lit("reachable", {arm, spot})},
-                             {lit("in_region", {obj, region_name}), lit("hand_empty", {arm})},
+                             released(ctx, obj, {lands, lit("hand_empty", {arm})}),
                              {lit("holding", {arm, obj})},
                              2.0 + 0.1 * static_cast<double>(a),
                              make<PlaceAction>(std::ref(ctx), a, obj, spot),
@@ -228,7 +260,7 @@ ActionTemplate put_down(ManipulationContext& ctx) {
             return {{"PutDown(" + arm + ", " + *held + ")",
                      "PutDown",
                      {lit("holding", {arm, *held})},
-                     {lit("hand_empty", {arm})},
+                     released(ctx, *held, {lit("hand_empty", {arm})}),
                      {lit("holding", {arm, *held})},
                      1.0,
                      make<PutDownAction>(std::ref(ctx), *a, *held),
@@ -266,10 +298,11 @@ ActionTemplate move_aside(ManipulationContext& ctx) {
             std::vector<ActionInstance> out;
             for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
               const std::string& arm = ctx.sim().robot().arm(a).name;
+              const Literal cleared = lit("path_clear", {place});
               out.push_back({"MoveAside(" + arm + ", " + b->body + ", " + place + ")",
                              "MoveAside",
                              {lit("arm_ok", {arm}), lit("holding", {arm, b->body})},
-                             {lit("path_clear", {place}), lit("hand_empty", {arm})},
+                             released(ctx, b->body, {cleared, lit("hand_empty", {arm})}),
                              {lit("holding", {arm, b->body})},
                              4.0 + 0.1 * static_cast<double>(a),
                              make<PutDownAction>(std::ref(ctx), a, b->body),
@@ -413,6 +446,7 @@ std::vector<PredicateInfo> manipulation_vocabulary() {
       {"battery_ok", {}, "the battery is above the low threshold (after a drop below it: full)"},
       {"arm_ok", {"arm"}, "the arm is not broken"},
       {"absent", {"object"}, "the object is not in the world"},
+      {"not_held", {"object"}, "no gripper holds the object"},
   };
 }
 
