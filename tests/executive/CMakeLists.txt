@@ -19,6 +19,7 @@ pabt_add_unit_tests(pabt_executive_tests LAYER executive
     run_watchdog_test.cpp
     expectations_test.cpp
     progress_monitor_test.cpp
+    objects_between_hands_test.cpp
     replan_executive_test.cpp
     trace_schema_test.cpp
     world_recorder_test.cpp

@@ -17,6 +17,7 @@ pabt_add_unit_tests(pabt_core_tests LAYER core
 pabt_add_unit_tests(pabt_planner_tests LAYER planner
   SOURCES
     manipulation_domain_test.cpp
+    objects_between_hands_test.cpp
   LIBS pabt::manipulation)
 
 # planner/ geometry: motion planning, IK and samplers (pabt_motion). The FCL scene of

@@ -92,9 +92,10 @@ TEST_F(DomainFixture, PredicatesReadTheWorld) {
   EXPECT_TRUE(holds("battery_ok"));
   EXPECT_TRUE(holds("arm_ok(arm)"));
   EXPECT_FALSE(holds("absent(cube)"));
+  EXPECT_TRUE(holds("not_held(cube)"));
   EXPECT_FALSE(holds("robot_at(charger)"));
   EXPECT_FALSE(holds("path_clear(zone)")) << "no route to the zone has been bound";
-  EXPECT_EQ(manipulation_vocabulary().size(), 9u);
+  EXPECT_EQ(manipulation_vocabulary().size(), 10u);
   EXPECT_THROW(domain.bind(parse_literal("holding(arm)")), std::invalid_argument);
 }
 
