@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "planner/manipulation/arm_actions.hpp"
+#include "planner/manipulation/domain_literals.hpp"
 #include "planner/sampling/placement_sampler.hpp"
 
 namespace pabt::planner::manipulation {
@@ -50,10 +51,6 @@ std::vector<std::string> occupants_at(ManipulationContext& ctx, const world::Sha
     if (!scene.shape_free(shape, pose, only)) out.push_back(candidate);
   }
   return out;
-}
-
-Literal lit(std::string predicate, std::vector<std::string> args) {
-  return Literal{std::move(predicate), std::move(args)};
 }
 
 }  // namespace
@@ -159,7 +156,8 @@ ActionTemplate make_room_template(ManipulationContext& ctx) {
                   {"MakeRoom(" + arm + ", " + *occupant + ", " + object + ", " + placement + ")",
                    "MakeRoom",
                    {lit("arm_ok", {arm}), lit("holding", {arm, *occupant})},
-                   {lit("room_for", {object, placement}), lit("hand_empty", {arm})},
+                   released(ctx, *occupant,
+                            {lit("room_for", {object, placement}), lit("hand_empty", {arm})}),
                    {lit("holding", {arm, *occupant})},
                    4.0 + 0.1 * static_cast<double>(a),
                    [&ctx, a, occupant = *occupant, clear]() -> std::unique_ptr<bt::Action> {

@@ -5,15 +5,12 @@
 
 #include "planner/manipulation/arm_actions.hpp"
 #include "planner/manipulation/base_actions.hpp"
+#include "planner/manipulation/domain_literals.hpp"
 #include "planner/manipulation/make_room.hpp"
 
 namespace pabt::planner::manipulation {
 
 namespace {
-
-Literal lit(std::string predicate, std::vector<std::string> args = {}) {
-  return Literal{std::move(predicate), std::move(args)};
-}
 
 template <class A, class... Args>
 std::function<std::unique_ptr<bt::Action>()> make(Args... args) {
@@ -94,6 +91,10 @@ void add_predicates(Domain& d, ManipulationContext& ctx) {
       def.bind = [&sim](const Literal& l) {
         return [&sim, obj = l.args[0]] { return !sim.object_exists(obj); };
       };
+    } else if (n == "not_held") {
+      def.bind = [&sim](const Literal& l) {
+        return [&sim, obj = l.args[0]] { return !sim.holding_arm(obj).has_value(); };
+      };
     }
     d.add_predicate(std::move(def));
   }
@@ -156,11 +157,18 @@ ActionTemplate pick(ManipulationContext& ctx, GraspFamily family) {
               why_not = "'" + obj + "' is not in the world";
               return {};
             }
+            std::vector<Literal> pre{lit("arm_ok", {arm}), lit("hand_empty", {arm})};
+            std::vector<Literal> deletes{lit("hand_empty", {arm}), lit("in_region", {obj, "*"})};
+            if (objects_pass_between_hands(ctx)) {
+              pre.push_back(lit("not_held", {obj}));
+              deletes.push_back(lit("not_held", {obj}));
+            }
+            pre.push_back(lit("reachable", {arm, obj}));
             return {{type + "(" + arm + ", " + obj + ")",
                      type,
-                     {lit("arm_ok", {arm}), lit("hand_empty", {arm}), lit("reachable", {arm, obj})},
+                     std::move(pre),
                      {lit("holding", {arm, obj})},
-                     {lit("hand_empty", {arm}), lit("in_region", {obj, "*"})},
+                     std::move(deletes),
                      base_cost + 0.1 * static_cast<double>(*a),
                      make<PickAction>(std::ref(ctx), *a, obj, family),
                      {arm, obj}}};
@@ -213,10 +221,11 @@ ActionTemplate place(ManipulationContext& ctx) {
               std::vector<Literal> pre{lit("arm_ok", {arm}), lit("holding", {arm, obj}),
                                        lit("reachable", {arm, spot})};
               if (make_room) pre.insert(pre.begin(), lit("room_for", {obj, spot}));
+              const Literal lands = lit("in_region", {obj, region_name});
               out.push_back({"Place(" + arm + ", " + obj + ", " + spot + ")",
                              "Place",
                              std::move(pre),
-                             {lit("in_region", {obj, region_name}), lit("hand_empty", {arm})},
+                             released(ctx, obj, {lands, lit("hand_empty", {arm})}),
                              {lit("holding", {arm, obj})},
                              2.0 + 0.1 * static_cast<double>(a),
                              make<PlaceAction>(std::ref(ctx), a, obj, spot),
@@ -251,7 +260,7 @@ ActionTemplate put_down(ManipulationContext& ctx) {
             return {{"PutDown(" + arm + ", " + *held + ")",
                      "PutDown",
                      {lit("holding", {arm, *held})},
-                     {lit("hand_empty", {arm})},
+                     released(ctx, *held, {lit("hand_empty", {arm})}),
                      {lit("holding", {arm, *held})},
                      1.0,
                      make<PutDownAction>(std::ref(ctx), *a, *held, away_from_emptied(ctx)),
@@ -289,10 +298,11 @@ ActionTemplate move_aside(ManipulationContext& ctx) {
             std::vector<ActionInstance> out;
             for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
               const std::string& arm = ctx.sim().robot().arm(a).name;
+              const Literal cleared = lit("path_clear", {place});
               out.push_back({"MoveAside(" + arm + ", " + b->body + ", " + place + ")",
                              "MoveAside",
                              {lit("arm_ok", {arm}), lit("holding", {arm, b->body})},
-                             {lit("path_clear", {place}), lit("hand_empty", {arm})},
+                             released(ctx, b->body, {cleared, lit("hand_empty", {arm})}),
                              {lit("holding", {arm, b->body})},
                              4.0 + 0.1 * static_cast<double>(a),
                              make<PutDownAction>(std::ref(ctx), a, b->body, away_from_emptied(ctx)),
@@ -439,6 +449,7 @@ std::vector<PredicateInfo> manipulation_vocabulary() {
       {"battery_ok", {}, "the battery is above the low threshold (after a drop below it: full)"},
       {"arm_ok", {"arm"}, "the arm is not broken"},
       {"absent", {"object"}, "the object is not in the world"},
+      {"not_held", {"object"}, "no gripper holds the object"},
   };
 }
 

@@ -18,6 +18,7 @@ pabt_add_unit_tests(pabt_planner_tests LAYER planner
   SOURCES
     make_room_test.cpp
     manipulation_domain_test.cpp
+    objects_between_hands_test.cpp
   LIBS pabt::manipulation)
 
 # planner/ geometry: motion planning, IK and samplers (pabt_motion). The FCL scene of
