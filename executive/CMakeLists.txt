@@ -70,6 +70,19 @@ target_include_directories(pabt_replay PUBLIC ${PABT_SOURCE_ROOT})
 target_link_libraries(pabt_replay PRIVATE pabt_executive nlohmann_json::nlohmann_json pabt_options)
 target_compile_features(pabt_replay PUBLIC cxx_std_20)
 
+# Pictures of a scenario's scene (pabt render): the world stepped to a time, drawn as SVG by
+# our own code, PNG converted from it by rsvg-convert (librsvg2-bin) at run time.
+add_library(pabt_render
+  render/label_layout.cpp
+  render/outline.cpp
+  render/picture_file.cpp
+  render/scene_snapshot.cpp
+  render/scene_svg.cpp
+)
+target_include_directories(pabt_render PUBLIC ${PABT_SOURCE_ROOT})
+target_link_libraries(pabt_render PUBLIC pabt_scenario PRIVATE pabt_world pabt_options)
+target_compile_features(pabt_render PUBLIC cxx_std_20)
+
 # Batch runs over seeds and their summaries: job lists and shards, child processes, result
 # lines, statistics, tables and SVG plots. POSIX and the standard library (+ JSON) only, so that
 # its tests build fast.
@@ -118,13 +131,14 @@ add_executable(pabt
   cli/generate_command.cpp
   cli/main.cpp
   cli/replay_command.cpp
+  cli/render_command.cpp
   cli/run_command.cpp
   cli/summarize_command.cpp
   cli/test_command.cpp
   cli/tree_commands.cpp
   cli/validate_command.cpp
 )
-target_link_libraries(pabt PRIVATE pabt_executive pabt_replay pabt_batch pabt_generate CLI11::CLI11 pabt_options)
+target_link_libraries(pabt PRIVATE pabt_executive pabt_replay pabt_render pabt_batch pabt_generate CLI11::CLI11 pabt_options)
 # `pabt generate` names this tree's robot URDF by default.
 target_compile_definitions(pabt PRIVATE PABT_SOURCE_DIR="${PABT_SOURCE_ROOT}"
                                         PABT_VERSION="${PROJECT_VERSION}")
@@ -132,4 +146,4 @@ target_compile_definitions(pabt PRIVATE PABT_SOURCE_DIR="${PABT_SOURCE_ROOT}"
 # Installed: the program, and the headers of pabt::scenario and pabt::executive (the batch
 # tools, the generator and the command line are the program's own).
 install(TARGETS pabt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-pabt_install_headers(executive EXCLUDE batch cli generate)
+pabt_install_headers(executive EXCLUDE batch cli generate render)

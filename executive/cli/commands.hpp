@@ -16,6 +16,13 @@ void add_batch_command(CLI::App& app, int& exit_code);
 void add_summarize_command(CLI::App& app, int& exit_code);
 void add_generate_command(CLI::App& app, int& exit_code);  // `generate rearrangement`
 void add_replay_command(CLI::App& app, int& exit_code);
+void add_render_command(CLI::App& app, int& exit_code);
+
+/// The picture of `scenario`'s scene at simulated time `at` (`pabt render`, `pabt validate
+/// --render`), written to `picture` (.svg or .png). Throws std::runtime_error "FILE: ..." when
+/// `at` is past the scenario's time limit or the picture cannot be written.
+void render_scenario(const executive::Scenario& scenario, double at,
+                     const std::filesystem::path& picture);
 
 /// The line `pabt run --html` and `pabt replay` print about the page they wrote.
 void print_page_written(const std::filesystem::path& page,

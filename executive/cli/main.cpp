@@ -2,7 +2,8 @@
 //
 //   pabt run FILE [--seed N] [--dot-dir DIR] [--svg] [--trace FILE] [--report FILE]
 //                 [--max-sim-time S] [--quiet]
-//   pabt validate FILE...
+//   pabt validate FILE... [--render DIR [--render-format svg|png]]
+//   pabt render FILE [--at T] -o PICTURE.svg|png
 //   pabt test PATH...
 //   pabt dot FILE [--initial]
 //   pabt export FILE --format btcpp-xml
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   pabt::cli::add_summarize_command(app, exit_code);
   pabt::cli::add_generate_command(app, exit_code);
   pabt::cli::add_replay_command(app, exit_code);
+  pabt::cli::add_render_command(app, exit_code);
   if (const auto unknown = pabt::cli::unknown_subcommand(app, argc, argv)) {
     std::cerr << *unknown << "\n";
     return pabt::cli::kExitBadInput;
