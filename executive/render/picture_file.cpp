@@ -16,7 +16,9 @@ namespace pabt::executive::render {
 
 namespace {
 
-void write_text(const std::filesystem::path& file, const std::string& text) {
+// Writes `text` to `file`; an error names `picture`, the file the user asked for.
+void write_text(const std::filesystem::path& file, const std::string& text,
+                const std::filesystem::path& picture) {
   if (file.has_parent_path()) {
     std::error_code ignored;  // a folder that cannot be made shows as the file not opening
     std::filesystem::create_directories(file.parent_path(), ignored);
@@ -26,7 +28,7 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
   out << text;
   out.flush();
   if (!out) {
-    std::string message = file.string() + ": cannot write the picture";
+    std::string message = picture.string() + ": cannot write the picture";
     if (errno != 0) message += " (" + std::string(std::strerror(errno)) + ")";
     throw std::runtime_error(message);
   }
@@ -40,6 +42,9 @@ PictureFormat picture_format(const std::filesystem::path& file) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".svg") return PictureFormat::Svg;
   if (ext == ".png") return PictureFormat::Png;
+  if (ext.empty()) {
+    throw std::runtime_error(file.string() + ": no picture format (name the picture .svg or .png)");
+  }
   throw std::runtime_error(file.string() + ": unknown picture format '" + ext +
                            "' (the picture is written as .svg or .png)");
 }
@@ -69,13 +74,13 @@ void write_picture(const SceneSnapshot& scene, const std::filesystem::path& file
   const PictureFormat format = picture_format(file);
   const std::string svg = scene_svg(scene);
   if (format == PictureFormat::Svg) {
-    write_text(file, svg);
+    write_text(file, svg, file);
     return;
   }
   // Beside the PNG, so that a folder that cannot be written fails here, named.
   std::filesystem::path temporary = file;
   temporary += ".svg.tmp";
-  write_text(temporary, svg);
+  write_text(temporary, svg, file);
   try {
     svg_to_png(temporary, file);
   } catch (...) {

@@ -42,3 +42,8 @@ target_include_directories(pabt_property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(pabt_property_tests PRIVATE PABT_SOURCE_DIR="${PABT_SOURCE_ROOT}")
 gtest_discover_tests(pabt_property_tests TEST_PREFIX "property." PROPERTIES LABELS property
                      TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+# pabt render: pictures of shipped scenarios read back from their SVG, and their PNG.
+pabt_add_unit_tests(pabt_render_tests LAYER executive
+  SOURCES render_test.cpp ../batch/xml_check.cpp
+  LIBS pabt_render pabt_executive pabt_world)

@@ -42,6 +42,11 @@ add_test(NAME cli.bad_input
   COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_input -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cli_test.cmake)
 set_tests_properties(cli.bad_input PROPERTIES LABELS scenario TIMEOUT 120)
+# pabt render and validate --render from the command line (a few seconds).
+add_test(NAME cli.render
+  COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render -P ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.cmake)
+set_tests_properties(cli.render PROPERTIES LABELS scenario TIMEOUT 120)
 # The replay page from the command line: run --html, replay, batch --html-dir (about 10 s).
 add_test(NAME cli.replay
   COMMAND ${CMAKE_COMMAND} -DPABT=$<TARGET_FILE:pabt> -DSOURCE=${PABT_SOURCE_ROOT}
