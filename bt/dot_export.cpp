@@ -1,5 +1,6 @@
 #include "bt/dot_export.hpp"
 
+#include <set>
 #include <sstream>
 
 #include "bt/max_tries.hpp"
@@ -93,7 +94,15 @@ std::string dot_label(const Node& n) {
   return std::string(n.name());
 }
 
+// The colour of the subtree grown by the newest refinement (outline and edges).
+constexpr const char* kNewestColour = "#1f5fd6";
+
 void write_dot(const Tree& tree, std::ostream& out, const DotOptions& options) {
+  std::set<NodeId> newest;
+  if (const Node* grown =
+          options.newest_subtree == kNoNode ? nullptr : tree.find(options.newest_subtree)) {
+    for_each_preorder(*grown, [&](const Node& n, std::size_t) { newest.insert(n.id()); });
+  }
   out << "digraph \"" << escape(options.graph_name) << "\" {\n";
   out << "  graph [ordering=out, rankdir=TB, nodesep=0.25, ranksep=0.4, fontname=\"Helvetica\"";
   if (!options.title.empty()) out << ", labelloc=t, label=\"" << escape(options.title) << "\"";
@@ -106,12 +115,17 @@ void write_dot(const Tree& tree, std::ostream& out, const DotOptions& options) {
       if (options.show_ids) out << "\\n#" << n.id();
       out << "\", shape=" << shape_of(n) << ", fillcolor=\"" << fill_colour(n.status()) << "\"";
       if (n.kind() == NodeKind::PpaFallback) out << ", peripheries=2";
+      const bool is_new = newest.count(n.id()) != 0;
+      if (is_new) out << ", color=\"" << kNewestColour << "\", penwidth=2.5";
       if (n.category() == NodeCategory::Control || n.category() == NodeCategory::Decorator) {
         out << ", tooltip=\"" << escape(n.name()) << "\"";
       }
       out << "];\n";
-      for (const Node* c : n.children())
-        out << "  n" << n.id() << " -> n" << c->id() << ";\n";
+      for (const Node* c : n.children()) {
+        out << "  n" << n.id() << " -> n" << c->id();
+        if (is_new) out << " [color=\"" << kNewestColour << "\", penwidth=2]";
+        out << ";\n";
+      }
     });
   }
   if (options.legend) {
@@ -128,8 +142,14 @@ void write_dot(const Tree& tree, std::ostream& out, const DotOptions& options) {
       out << "    legend" << i++ << " [label=\"" << text << "\", fillcolor=\""
           << fill_colour(status) << "\"];\n";
     }
-    out << "    legend" << i << " [label=\"PPA fallback\", peripheries=2, fillcolor=\"#ffffff\"];\n"
-        << "    legend0 -> legend1 -> legend2 -> legend3 -> legend4 [style=invis];\n"
+    out << "    legend" << i
+        << " [label=\"PPA fallback\", peripheries=2, fillcolor=\"#ffffff\"];\n";
+    if (!newest.empty()) {
+      out << "    legend5 [label=\"grown by the newest refinement\", color=\"" << kNewestColour
+          << "\", penwidth=2.5, fillcolor=\"#ffffff\"];\n";
+    }
+    out << "    legend0 -> legend1 -> legend2 -> legend3 -> legend4"
+        << (newest.empty() ? "" : " -> legend5") << " [style=invis];\n"
         << "  }\n";
   }
   out << "}\n";

@@ -20,6 +20,10 @@ struct DotOptions {
   /// Add a legend of the fill colours and the PPA fallback's double border (a dashed box of
   /// sample nodes beside the tree), for snapshots read without this page of documentation.
   bool legend = false;
+  /// The subtree the newest refinement grew (its root: the new PPA fallback): its nodes and
+  /// edges are drawn in bold blue, so that a reader of a snapshot sees what the step added.
+  /// `kNoNode`: nothing is marked.
+  NodeId newest_subtree = kNoNode;
 };
 
 /// Writes the attached tree as Graphviz DOT, in the thesis' notation: boxes labelled "→"

@@ -34,13 +34,18 @@ DotSnapshots::DotSnapshots(std::filesystem::path dir, bool svg) : dir_(std::move
 }
 
 std::filesystem::path DotSnapshots::write(const bt::Tree& tree, const std::string& label,
-                                          const std::string& title) {
+                                          const std::string& title, bt::NodeId newest_subtree) {
   if (!enabled()) return {};
   std::ostringstream name;
   name << std::setw(3) << std::setfill('0') << ++count_ << "-" << file_safe(label) << ".dot";
   const std::filesystem::path path = dir_ / name.str();
   std::ofstream out(path);
-  bt::write_dot(tree, out, {.graph_name = label, .title = title, .show_ids = true, .legend = true});
+  bt::write_dot(tree, out,
+                {.graph_name = label,
+                 .title = title,
+                 .show_ids = true,
+                 .legend = true,
+                 .newest_subtree = newest_subtree});
   out.close();
   if (!out) throw std::runtime_error(path.string() + ": cannot write the DOT snapshot");
   if (svg_) render_svg(path);

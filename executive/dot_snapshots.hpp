@@ -17,8 +17,9 @@ class DotSnapshots {
   DotSnapshots(std::filesystem::path dir, bool svg);
   bool enabled() const { return !dir_.empty(); }
   /// Writes one snapshot; `label` becomes part of the file name and the graph's title.
+  /// `newest_subtree`: the subtree the refinement just grew, drawn marked (bt::DotOptions).
   std::filesystem::path write(const bt::Tree& tree, const std::string& label,
-                              const std::string& title);
+                              const std::string& title, bt::NodeId newest_subtree = bt::kNoNode);
 
  private:
   std::filesystem::path dir_;

@@ -70,7 +70,8 @@ bt::Status PabtStrategy::after_tick(bt::Status s, std::optional<Outcome>& outcom
       outcome = Outcome::Unachievable;
       break;
     }
-    run_.snapshot(what, run_.scenario.name + " at " + std::to_string(now) + " s: " + what);
+    run_.snapshot(what, run_.scenario.name + " at " + std::to_string(now) + " s: " + what,
+                  r.expansion ? r.expansion->subtree : bt::kNoNode);
     // A re-sampled or retried action starts at the next tick, when time has moved on.
     if (r.kind != planner::RefineResult::Kind::Expanded) break;
     s = run_.tick();

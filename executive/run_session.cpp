@@ -133,9 +133,10 @@ bt::Status RunSession::tick() {
   return s;
 }
 
-void RunSession::snapshot(const std::string& label, const std::string& title) {
+void RunSession::snapshot(const std::string& label, const std::string& title,
+                          bt::NodeId newest_subtree) {
   if (!snapshots.enabled()) return;
-  report.dot_files.push_back(snapshots.write(tree, label, title));
+  report.dot_files.push_back(snapshots.write(tree, label, title, newest_subtree));
 }
 
 bool RunSession::answer_cycle(Strategy& strategy) {

@@ -49,8 +49,9 @@ class RunSession {
 
   /// One tick of the tree, recorded.
   bt::Status tick();
-  /// A DOT snapshot of the tree (when snapshots are enabled).
-  void snapshot(const std::string& label, const std::string& title);
+  /// A DOT snapshot of the tree (when snapshots are enabled), `newest_subtree` marked.
+  void snapshot(const std::string& label, const std::string& title,
+                bt::NodeId newest_subtree = bt::kNoNode);
   /// Whether every goal holds in the world now (a for-each goal of a removed object counts as
   /// done).
   bool goals_hold();

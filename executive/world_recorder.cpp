@@ -288,8 +288,55 @@ void WorldRecorder::sample() {
   trace_.raw(j.dump());
 }
 
+namespace {
+
+// path_clear(place): what stands on the rest of the route, where; the same sweep the condition
+// makes when it is ticked.
+std::string why_path_blocked(const std::string& place,
+                             planner::manipulation::ManipulationContext& ctx) {
+  const auto b = ctx.route_blocker(place);
+  if (!b) return {};
+  if (b->body.empty()) return "no route to " + place + " has been bound";
+  const bool mover = b->category == world::BodyCategory::Mover;
+  const Eigen::Vector3d at =
+      mover ? ctx.sim().mover_position(b->body) : ctx.sim().object_pose(b->body).translation();
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                " at (%.3f, %.3f) is in the way: the base would touch it at (%.3f, %.3f)", at.x(),
+                at.y(), b->pose.x, b->pose.y);
+  return std::string(mover ? "mover " : "") + b->body + buf;
+}
+
+// reachable(arm, place): a broken arm, a place that is not there, or how far the place is
+// from what the arm can reach from the base where it stands (`world::ArmModel`'s workspace
+// ball); within it, what failed is IK or a collision, which only planning tells.
+std::string why_out_of_reach(const std::string& arm, const std::string& place,
+                             const planner::manipulation::ManipulationContext& ctx) {
+  const world::Simulation& sim = ctx.sim();
+  const auto a = ctx.arm_index(arm);
+  if (!a) return {};
+  if (sim.arm_broken(arm)) return arm + " is broken";
+  const auto point = ctx.place_point(place);
+  if (!point) return place + " is not in the world";
+  const world::Pose2 base = sim.base_pose();
+  const Eigen::Vector3d centre = sim.robot().workspace_centre(*a, base);
+  const double radius = sim.robot().arm(*a).workspace_radius;
+  const double d = (*point - centre).norm();
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "%s at (%.3f, %.3f, %.3f) is %.2f m from %s's shoulder, %s its reach of %.2f m, "
+                "from the base at (%.3f, %.3f, %.3f rad)",
+                place.c_str(), point->x(), point->y(), point->z(), d, arm.c_str(),
+                d > radius ? "beyond" : "within", radius, base.x, base.y, base.theta);
+  std::string s = buf;
+  if (d <= radius) s += "; no collision-free grasp or release was found there";
+  return s;
+}
+
+}  // namespace
+
 std::string why_false(const planner::Literal& l, const world::Simulation& sim,
-                      const planner::manipulation::ManipulationContext& ctx) {
+                      planner::manipulation::ManipulationContext& ctx) {
   const auto& a = l.args;
   const auto held_text = [&](const std::string& arm) -> std::string {
     if (!sim.robot().find_arm(arm)) return {};
@@ -325,6 +372,8 @@ std::string why_false(const planner::Literal& l, const world::Simulation& sim,
                   ctx.params().battery_low);
     return buf;
   }
+  if (l.predicate == "path_clear" && a.size() == 1) return why_path_blocked(a[0], ctx);
+  if (l.predicate == "reachable" && a.size() == 2) return why_out_of_reach(a[0], a[1], ctx);
   if (l.predicate == "robot_at") {
     const world::Pose2 b = sim.base_pose();
     char buf[96];

@@ -64,8 +64,10 @@ class WorldRecorder final : public bt::TickObserver {
 };
 
 /// Why `literal` is false in the world now, where it can be read from the state without
-/// planning (which object a gripper holds, where an object or the base is); empty otherwise.
+/// planning (which object a gripper holds, where an object or the base is, what stands on the
+/// route of `path_clear` — the sweep the condition itself makes —, how far a place is from an
+/// arm's reach); empty otherwise.
 std::string why_false(const planner::Literal& literal, const world::Simulation& sim,
-                      const planner::manipulation::ManipulationContext& ctx);
+                      planner::manipulation::ManipulationContext& ctx);
 
 }  // namespace pabt::executive

@@ -67,6 +67,33 @@ TEST(Export, DotLegendOnlyWhenAsked) {
     EXPECT_THAT(dot, HasSubstr(entry));
 }
 
+TEST(Export, DotMarksTheSubtreeTheNewestRefinementGrewAndExplainsItInTheLegend) {
+  Tree tree;
+  auto& done = tree.condition("Done", [] { return false; });
+  auto& other = tree.condition("Other", [] { return true; });
+  auto& act = tree.action("Act", {});
+  auto& grown = tree.create<Sequence>("grown", {&other, &act});
+  tree.set_root(tree.create<Fallback>("root", {&done, &grown}));
+  const auto line_of = [](const std::string& dot, const std::string& start) {
+    const auto at = dot.find(start);
+    return at == std::string::npos ? std::string() : dot.substr(at, dot.find('\n', at) - at);
+  };
+  DotOptions options;
+  options.legend = true;
+  EXPECT_THAT(to_dot(tree, options), Not(HasSubstr("#1f5fd6")));
+  options.newest_subtree = grown.id();
+  const std::string dot = to_dot(tree, options);
+  const std::string blue = "color=\"#1f5fd6\", penwidth=2.5";
+  for (const Node* n : std::vector<const Node*>{&grown, &other, &act})
+    EXPECT_THAT(line_of(dot, "  n" + std::to_string(n->id()) + " [label"), HasSubstr(blue));
+  for (const Node* n : std::vector<const Node*>{tree.root(), &done})
+    EXPECT_THAT(line_of(dot, "  n" + std::to_string(n->id()) + " [label"), Not(HasSubstr(blue)));
+  EXPECT_THAT(line_of(dot, "  n" + std::to_string(grown.id()) + " -> n"), HasSubstr("#1f5fd6"));
+  EXPECT_THAT(line_of(dot, "  n" + std::to_string(tree.root()->id()) + " -> n"),
+              Not(HasSubstr("#1f5fd6")));
+  EXPECT_THAT(dot, HasSubstr("grown by the newest refinement"));
+}
+
 TEST(Export, XmlMatchesGolden) {
   Tree tree;
   build_every_kind(tree);

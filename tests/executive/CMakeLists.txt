@@ -21,11 +21,12 @@ pabt_add_unit_tests(pabt_executive_tests LAYER executive
     progress_monitor_test.cpp
     replan_executive_test.cpp
     trace_schema_test.cpp
+    report_schema_test.cpp
     world_recorder_test.cpp
     tree_file_test.cpp
     ../support/btcpp_structure.cpp
     ../batch/xml_check.cpp
-  LIBS pabt_executive nlohmann_json::nlohmann_json)
+  LIBS pabt_executive pabt_batch nlohmann_json::nlohmann_json)
 
 # The replay page: a real run's trace -> one self-contained HTML file.
 pabt_add_unit_tests(pabt_replay_tests LAYER executive

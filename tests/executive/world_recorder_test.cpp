@@ -156,5 +156,38 @@ TEST(WorldRecorder, HaltsCarryTheirReasonAndExpansionsWhyTheConditionWasFalse) {
   EXPECT_GE(routes[0]["path"].size(), 2u);
 }
 
+// The expansions of the conditions whose reasons are geometric: the object on the route, and
+// how far a place is from the arm's reach.
+TEST(WorldRecorder, PathClearAndReachableExpansionsSayWhatBlocksAndHowFar) {
+  bool reach = false;
+  for (const Json& x : of_type(run_trace("reach_why", 0.0), "expansion")) {
+    if (x["condition"] != "reachable(arm, cube)") continue;
+    reach = true;
+    EXPECT_THAT(x["why"].get<std::string>(),
+                ::testing::MatchesRegex("cube at \\(1.200, 0.400, 0.025\\) is [0-9.]+ m from arm's "
+                                        "shoulder, beyond its reach of [0-9.]+ m, from the base "
+                                        "at .*"));
+  }
+  EXPECT_TRUE(reach);
+  testing::TempDir dir("world_recorder_path_why");
+  RunOptions o;
+  o.trace_file = dir.path() / "trace.jsonl";
+  o.trace_poses_hz = 0.0;
+  Executive(testing::shipped("moving_obstacle"), o).run();
+  std::istringstream in(testing::read_text(o.trace_file));
+  bool blocked = false;
+  for (std::string l; std::getline(in, l);) {
+    const Json j = Json::parse(l);
+    if (j["type"] != "expansion" || j["condition"].get<std::string>().rfind("path_clear", 0) != 0)
+      continue;
+    blocked = true;
+    EXPECT_THAT(j["why"].get<std::string>(),
+                ::testing::MatchesRegex(
+                    "ball at \\(0\\.[5-7][0-9]*, -?0\\.[0-9]+\\) is in the way: the base "
+                    "would touch it at \\(.*\\)"));
+  }
+  EXPECT_TRUE(blocked) << "the demo's ball blocks the route";
+}
+
 }  // namespace
 }  // namespace pabt::executive
