@@ -22,11 +22,12 @@ pabt_add_unit_tests(pabt_executive_tests LAYER executive
     objects_between_hands_test.cpp
     replan_executive_test.cpp
     trace_schema_test.cpp
+    report_schema_test.cpp
     world_recorder_test.cpp
     tree_file_test.cpp
     ../support/btcpp_structure.cpp
     ../batch/xml_check.cpp
-  LIBS pabt_executive nlohmann_json::nlohmann_json)
+  LIBS pabt_executive pabt_batch nlohmann_json::nlohmann_json)
 
 # The replay page: a real run's trace -> one self-contained HTML file.
 pabt_add_unit_tests(pabt_replay_tests LAYER executive
@@ -43,3 +44,8 @@ target_include_directories(pabt_property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(pabt_property_tests PRIVATE PABT_SOURCE_DIR="${PABT_SOURCE_ROOT}")
 gtest_discover_tests(pabt_property_tests TEST_PREFIX "property." PROPERTIES LABELS property
                      TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+# pabt render: pictures of shipped scenarios read back from their SVG, and their PNG.
+pabt_add_unit_tests(pabt_render_tests LAYER executive
+  SOURCES render_test.cpp ../batch/xml_check.cpp
+  LIBS pabt_render pabt_executive pabt_world)
