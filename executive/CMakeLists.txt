@@ -7,6 +7,7 @@ add_library(pabt_scenario
   edit_distance.cpp
   event_reader.cpp
   expect_reader.cpp
+  fact_readers.cpp
   fault_reader.cpp
   goal_readers.cpp
   literal_reader.cpp
@@ -35,10 +36,12 @@ pabt_export_library(pabt_scenario NAME scenario COMPONENT executive)
 # The run loop: ticks and refines against the simulation; traces, reports, DOT snapshots,
 # expectations.
 add_library(pabt_executive
+  domain_binding.cpp
   dot_snapshots.cpp
   executive.cpp
   expectations.cpp
   failure_class.cpp
+  manipulation_binding.cpp
   pabt_strategy.cpp
   progress_monitor.cpp
   replan_strategy.cpp
@@ -46,6 +49,7 @@ add_library(pabt_executive
   run_report.cpp
   run_session.cpp
   run_watchdog.cpp
+  symbolic_state.cpp
   trace_writer.cpp
   world_recorder.cpp
 )

@@ -40,8 +40,14 @@ struct ReplanOptions {
   double max_search_cpu_seconds = 10.0;   ///< CPU seconds one search may take
 };
 
+struct DomainBinding;
+
 struct RunOptions {
   ExecutiveKind executive = ExecutiveKind::Pabt;
+  /// The domain to run the scenario with (domain_binding.hpp); nullptr: the built-in
+  /// manipulation domain (manipulation_binding.hpp). Must outlive the run. The scenario must
+  /// have been loaded with its `load_options()`.
+  const DomainBinding* domain = nullptr;
   ReplanOptions replan;                ///< used when `executive` is `Replan`
   std::optional<double> max_sim_time;  ///< overrides the scenario's limit
   /// DOT snapshots of the tree after every refinement and at the end go here (nothing when
@@ -56,9 +62,10 @@ struct RunOptions {
   WatchdogBudget watchdog;
 };
 
-/// Runs one scenario headless (docs/architecture.md, "the data flow"): builds the simulation and
-/// the manipulation domain, and then, at the control rate, ticks the tree against the
-/// simulation and steps the world to the next tick. The executive decides how the tree comes
+/// Runs one scenario headless (docs/architecture.md, "the data flow"): binds the domain to a
+/// fresh state (`RunOptions::domain`; by default the simulation and the manipulation domain),
+/// and then, at the control rate, ticks the tree against that state and steps it to the next
+/// tick. The executive decides how the tree comes
 /// about:
 ///
 /// - `ExecutiveKind::Pabt`: the tree starts as `Sequence(safety…, goals…)`; when the root

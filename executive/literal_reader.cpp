@@ -118,9 +118,23 @@ class LiteralChecker {
         }
         continue;
       }
+      if (const ParameterType* own = find_parameter_type(ctx_.options, type)) {
+        check_value(*own, arg, offsets_[i + 1]);
+        continue;
+      }
       // load_scenario checked every parameter type before reading the file.
       ctx_.check_later(*name_type(type), arg, at(offsets_[i + 1]), item_.label);
     }
+  }
+
+  // A name of the domain's own type is known before the file is read: checked at once.
+  void check_value(const ParameterType& type, const std::string& arg, std::size_t offset) const {
+    if (type.values.empty() ||
+        std::find(type.values.begin(), type.values.end(), arg) != type.values.end()) {
+      return;
+    }
+    fail_at(offset, "unknown " + type.name + " '" + arg + "'" + did_you_mean(arg, type.values) +
+                        "; known: " + join(type.values));
   }
 
   LoadContext& ctx_;
@@ -150,6 +164,13 @@ std::vector<std::size_t> literal_token_offsets(std::string_view text) {
 
 bool is_known_parameter_type(const std::string& type) {
   return name_type(type).has_value();
+}
+
+const ParameterType* find_parameter_type(const LoadOptions& options, const std::string& name) {
+  for (const ParameterType& t : options.types) {
+    if (t.name == name) return &t;
+  }
+  return nullptr;
 }
 
 planner::Literal read_literal(LoadContext& ctx, const Item& item, LiteralUse use) {

@@ -28,9 +28,10 @@ planner::Literal read_literal(LoadContext& ctx, const Item& item, LiteralUse use
 /// `_ - . # *`, balanced parentheses, commas. Throws ScenarioError pointing into the string.
 std::string read_action_pattern(LoadContext& ctx, const Item& item);
 
-/// True for the parameter types PredicateSignature may use: object, region, arm, place,
-/// mover.
+/// True for the scene's parameter types: object, region, arm, place, mover.
 bool is_known_parameter_type(const std::string& type);
+/// The domain's own parameter type `name` among `options.types`; nullptr when there is none.
+const ParameterType* find_parameter_type(const LoadOptions& options, const std::string& name);
 
 /// The 0-based offset of the predicate (index 0) and of each argument (index i + 1) in the
 /// text of a literal that `planner::parse_literal` accepted.

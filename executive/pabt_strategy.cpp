@@ -58,8 +58,8 @@ void PabtStrategy::goal_added(const planner::Literal& goal,
 
 bt::Status PabtStrategy::after_tick(bt::Status s, std::optional<Outcome>& outcome) {
   for (int i = 0; s == bt::Status::Failure && i < kMaxRefinementsPerStep; ++i) {
-    planner::RefineResult r = refinements_.measure(run_.ctx, [&] { return planner_.refine(); });
-    const double now = run_.sim.time();
+    planner::RefineResult r = refinements_.measure(*run_.bound, [&] { return planner_.refine(); });
+    const double now = run_.now();
     run_.trace.refinement(now, r);
     const std::string what = describe(r);
     run_.report.refinements.push_back({now, r});
@@ -81,7 +81,7 @@ bt::Status PabtStrategy::after_tick(bt::Status s, std::optional<Outcome>& outcom
 bool PabtStrategy::answer_cycle(const CycleReport& cycle) {
   const std::size_t moves = planner_.resolve_cycle(cycle.actions);
   if (moves == 0) return false;
-  run_.snapshot("cycle", run_.scenario.name + " at " + std::to_string(run_.sim.time()) +
+  run_.snapshot("cycle", run_.scenario.name + " at " + std::to_string(run_.now()) +
                              " s: " + std::to_string(moves) + " priority moves against a cycle");
   return true;
 }

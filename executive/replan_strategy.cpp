@@ -148,7 +148,7 @@ void ReplanStrategy::end_unachievable(const planner::Literal& condition, const s
   r.kind = planner::RefineResult::Kind::Unachievable;
   r.condition = condition;
   r.reason = reason;
-  run_.trace.refinement(run_.sim.time(), r);
+  run_.trace.refinement(run_.now(), r);
   run_.report.unachievable_condition = condition;
   run_.report.unachievable_reason = reason;
   outcome = Outcome::Unachievable;
@@ -157,7 +157,7 @@ void ReplanStrategy::end_unachievable(const planner::Literal& condition, const s
 bool ReplanStrategy::replan(std::optional<Outcome>& outcome) {
   const std::string reason = pending_.value_or("the plan is broken");
   pending_.reset();
-  const double now = run_.sim.time();
+  const double now = run_.now();
   // Safety first, as in PA-BT's tree, where nothing is ticked while a safety condition
   // fails but the subtree that restores it: while one fails, the plan restores the safety
   // conditions only; the task is planned for again once they hold.
@@ -180,7 +180,7 @@ bool ReplanStrategy::replan(std::optional<Outcome>& outcome) {
   }
 
   const planner::SequencePlan plan =
-      searches_.measure(run_.ctx, [&] { return planner_.plan(goals); });
+      searches_.measure(*run_.bound, [&] { return planner_.plan(goals); });
   stats_.expansions += plan.instantiations;
   stats_.cpu_seconds += plan.cpu_seconds;
 

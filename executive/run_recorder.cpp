@@ -2,7 +2,6 @@
 
 #include "bt/action.hpp"
 #include "bt/ppa_fallback.hpp"
-#include "planner/manipulation/world_action.hpp"
 
 namespace pabt::executive {
 
@@ -49,10 +48,7 @@ void RunRecorder::on_action_start(const bt::Action& action) {
 }
 
 void RunRecorder::on_action_end(const bt::Action& action, bt::Status result) {
-  std::string reason;
-  if (const auto* w = dynamic_cast<const planner::manipulation::WorldAction*>(&action)) {
-    reason = w->failure_reason();
-  }
+  std::string reason = failure_reason_(action);
   record_action(
       action,
       result == bt::Status::Success ? ActionEvent::Kind::Succeeded : ActionEvent::Kind::Failed,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -14,8 +15,13 @@ namespace pabt::executive {
 /// the starts, ends and halts of actions (for the report, the trace and the expectations).
 class RunRecorder final : public bt::TickObserver {
  public:
-  RunRecorder(RunReport& report, TraceWriter& trace, std::function<double()> now)
-      : report_(report), trace_(trace), now_(std::move(now)) {}
+  /// `failure_reason` says why an action failed (BoundDomain::failure_reason).
+  RunRecorder(RunReport& report, TraceWriter& trace, std::function<double()> now,
+              std::function<std::string(const bt::Action&)> failure_reason)
+      : report_(report),
+        trace_(trace),
+        now_(std::move(now)),
+        failure_reason_(std::move(failure_reason)) {}
 
   void on_tick(const bt::Node& node, bt::Status result) override;
   void on_halt(const bt::Node& node) override;
@@ -31,6 +37,7 @@ class RunRecorder final : public bt::TickObserver {
   RunReport& report_;
   TraceWriter& trace_;
   std::function<double()> now_;
+  std::function<std::string(const bt::Action&)> failure_reason_;
   std::vector<std::pair<bt::NodeId, bt::Status>> ticked_;
   std::vector<std::function<void()>> after_tick_;  // trace lines of halts and action events
 };

@@ -4,21 +4,13 @@
 #include <stdexcept>
 
 #include "executive/failure_class.hpp"
+#include "executive/manipulation_binding.hpp"
 #include "executive/run_watchdog.hpp"
 #include "executive/strategy.hpp"
-#include "planner/manipulation/manipulation_domain.hpp"
 
 namespace pabt::executive {
 
 namespace {
-
-planner::manipulation::DomainParams domain_params(const Scenario& s) {
-  planner::manipulation::DomainParams p;
-  p.seed = s.seed;
-  p.battery_low = s.limits.battery_low;
-  p.wait_timeout = s.limits.wait_timeout;
-  return p;
-}
 
 // Substitutes `object` for every `_` argument of a for-each goal.
 planner::Literal instantiate(const planner::Literal& pattern, const std::string& object) {
@@ -34,16 +26,18 @@ planner::Literal instantiate(const planner::Literal& pattern, const std::string&
 RunSession::RunSession(const Scenario& s, RunOptions o)
     : scenario(s),
       options(std::move(o)),
-      sim(s.world),
-      ctx(sim, domain_params(s)),
-      domain(planner::manipulation::make_manipulation_domain(ctx)),
-      tree([this] { return sim.time(); }),
+      binding(options.domain != nullptr ? *options.domain : manipulation_binding()),
+      bound(binding.bind(s)),
+      domain(bound->domain()),
+      tree([this] { return now(); }),
       trace(options.trace_file),
       snapshots(options.dot_dir, options.svg),
-      recorder(report, trace, [this] { return sim.time(); }),
-      progress([this] { return sim.time(); }),
-      world_recorder(trace, sim, ctx, tree, options.trace_poses_hz) {
-  trace.set_explainer([this](const planner::Literal& l) { return why_false(l, sim, ctx); });
+      recorder(
+          report, trace, [this] { return now(); },
+          [this](const bt::Action& a) { return bound->failure_reason(a); }),
+      progress([this] { return now(); }),
+      state_recorder(bound->make_state_recorder(trace, tree, options.trace_poses_hz)) {
+  trace.set_explainer([this](const planner::Literal& l) { return bound->why_false(l); });
   report.scenario = s.name;
   report.file = s.file;
   report.seed = s.seed;
@@ -59,12 +53,12 @@ void RunSession::start(Strategy& strategy) {
       strategy.goal_added(g.literal, std::nullopt);
       continue;
     }
-    for (const std::string& object : sim.object_names())
+    for (const std::string& object : bound->object_names())
       add_for_each_goal(g, object);
   }
   tree.add_observer(recorder);
   tree.add_observer(progress);
-  tree.add_observer(world_recorder);
+  if (state_recorder) tree.add_observer(*state_recorder);
 }
 
 bool RunSession::has_tag(const std::string& object, const std::string& tag) const {
@@ -89,7 +83,7 @@ void RunSession::on_world_report(const world::Report& r) {
   report.world_events.push_back(r);
   trace.world_event(r);
   progress.note_world_event();
-  world_recorder.world_report();
+  if (state_recorder) state_recorder->world_report();
   if (r.kind != "AddObject") return;
   for (const auto& e : scenario.world.events) {
     if (e.name != r.name || e.kind != world::EventSpec::Kind::AddObject) continue;
@@ -104,7 +98,7 @@ bool RunSession::goals_hold() {
     if (!domain.bind(g)()) return false;
   }
   for (const auto& [goal, object] : for_each_goals_) {
-    if (sim.object_exists(object) && !domain.bind(goal)()) return false;
+    if (bound->object_exists(object) && !domain.bind(goal)()) return false;
   }
   return true;
 }
@@ -112,7 +106,7 @@ bool RunSession::goals_hold() {
 std::vector<planner::Literal> RunSession::current_goals() const {
   std::vector<planner::Literal> out = goals_;
   for (const auto& [goal, object] : for_each_goals_) {
-    if (sim.object_exists(object)) out.push_back(goal);
+    if (bound->object_exists(object)) out.push_back(goal);
   }
   return out;
 }
@@ -125,11 +119,11 @@ std::optional<planner::Literal> RunSession::first_unmet_goal() {
 }
 
 bt::Status RunSession::tick() {
-  world_recorder.before_tick();
+  if (state_recorder) state_recorder->before_tick();
   const bt::Status s = tree.tick();
   ++report.ticks;
   recorder.end_tick(tree.tick_count(), s);
-  world_recorder.end_tick();
+  if (state_recorder) state_recorder->end_tick();
   return s;
 }
 
@@ -161,17 +155,17 @@ RunReport RunSession::run() {
   check_run_is_bounded(scenario, max_time);
   RunWatchdog watchdog(scenario, options.watchdog);
   trace.start(scenario.name, scenario.seed, scenario.limits.tick_hz);
-  world_recorder.start(scenario);
+  if (state_recorder) state_recorder->start(scenario);
   snapshot("initial", scenario.name + ": initial tree");
   std::optional<Outcome> outcome;
   // Planning CPU so far: the planner's, and what actions spent on motion queries when they
   // started (motion queries made inside refinements or searches are in the planner's already).
   const auto action_motion_cpu = [&] {
-    return ctx.stats().planning_cpu_seconds - strategy.motion_cpu_in_planning();
+    return bound->motion_stats().planning_cpu_seconds - strategy.motion_cpu_in_planning();
   };
   // The same split of the planning work: the planner's, and what is left (the actions').
   const auto action_motion_work = [&] {
-    return ctx.stats().planning_work - strategy.planner_work();
+    return bound->motion_stats().planning_work - strategy.planner_work();
   };
   double planner_cpu_before = 0.0, action_cpu_before = 0.0;
   planner::manipulation::PlanningWork planner_work_before, action_work_before;
@@ -183,7 +177,7 @@ RunReport RunSession::run() {
     if (planner_now > planner_cpu_before || action_now > action_cpu_before ||
         planner_work_now != planner_work_before || action_work_now != action_work_before) {
       report.planning_cpu_steps.push_back(
-          {sim.time(), planner_now - planner_cpu_before, action_now - action_cpu_before,
+          {now(), planner_now - planner_cpu_before, action_now - action_cpu_before,
            planner_work_now - planner_work_before, action_work_now - action_work_before});
     }
     planner_cpu_before = planner_now;
@@ -192,7 +186,7 @@ RunReport RunSession::run() {
     action_work_before = action_work_now;
   };
   while (!outcome) {
-    for (const world::Report& r : sim.drain_reports())
+    for (const world::Report& r : bound->drain_reports())
       on_world_report(r);
     if ((outcome = strategy.before_tick())) {
       log_planning_cpu();
@@ -206,38 +200,37 @@ RunReport RunSession::run() {
       outcome = Outcome::Livelock;
       break;
     }
-    if (s == bt::Status::Success && sim.time() + 1e-9 >= scenario.limits.min_sim_time &&
-        goals_hold()) {
+    if (s == bt::Status::Success && now() + 1e-9 >= scenario.limits.min_sim_time && goals_hold()) {
       outcome = Outcome::GoalReached;
       break;
     }
-    if (sim.time() + 1e-9 >= max_time) {
+    if (now() + 1e-9 >= max_time) {
       outcome = Outcome::TimeLimit;
       break;
     }
-    sim.advance(dt);
-    watchdog.check(sim.time());
+    bound->advance(dt);
+    watchdog.check(now());
     if (options.on_progress) {
-      options.on_progress({sim.time(), max_time, report.ticks, strategy.expansions(), tree.size()});
+      options.on_progress({now(), max_time, report.ticks, strategy.expansions(), tree.size()});
     }
   }
-  for (const world::Report& r : sim.drain_reports())
+  for (const world::Report& r : bound->drain_reports())
     on_world_report(r);
   // The final snapshot shows the statuses of the last tick; then the robot is left at rest.
   snapshot("final", scenario.name + ": final tree (" + std::string(to_string(*outcome)) + ")");
   const ProgressMonitor::State end_state = progress.state_now();  // before the halt stops it
   tree.halt();
   report.outcome = *outcome;
-  report.sim_time = sim.time();
+  report.sim_time = now();
   strategy.finish(report);
   classify_end(report, end_state);
-  report.motion = ctx.stats();
+  report.motion = bound->motion_stats();
   // Motion planning inside refinements and plan searches is already in the planner's CPU
   // time; what actions did when they started (re-planned routes, arm paths) is added here.
   report.action_motion_cpu_seconds = action_motion_cpu();
   report.tree_nodes = tree.size();
-  world_recorder.finish();
-  trace.end(sim.time(), *outcome, report.ticks, report.planner.expansions);
+  if (state_recorder) state_recorder->finish();
+  trace.end(now(), *outcome, report.ticks, report.planner.expansions);
   report.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return report;

@@ -1,11 +1,13 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "bt/tree.hpp"
+#include "executive/domain_binding.hpp"
 #include "executive/dot_snapshots.hpp"
 #include "executive/executive.hpp"
 #include "executive/progress_monitor.hpp"
@@ -13,20 +15,18 @@
 #include "executive/run_report.hpp"
 #include "executive/scenario.hpp"
 #include "executive/trace_writer.hpp"
-#include "executive/world_recorder.hpp"
 #include "planner/domain.hpp"
-#include "planner/manipulation/manipulation_context.hpp"
-#include "world/simulation.hpp"
 
 namespace pabt::executive {
 
 class Strategy;
 
-/// What every executive's run shares: the simulation, the manipulation domain over it, the
-/// tree, the run report and its recorder, the trace, the DOT snapshots, the goals (with the
-/// for-each goals that objects added later bring), and the outer loop over simulated time.
-/// What differs between PA-BT and the replanning baseline — how the tree is built, and what
-/// happens when a tick fails — is a `Strategy` (strategy.hpp).
+/// What every executive's run shares: the domain bound to the run's state (by default the
+/// simulation and the manipulation domain over it; domain_binding.hpp), the tree, the run report
+/// and its recorder, the trace, the DOT snapshots, the goals (with the for-each goals that objects
+/// added later bring), and the outer loop over simulated time. What differs between PA-BT and the
+/// replanning baseline — how the tree is built, and what happens when a tick fails — is a
+/// `Strategy` (strategy.hpp).
 ///
 /// The loop, at the control rate: take the world's event and fault reports; let the strategy
 /// prepare (the baseline plans here when it has no valid plan); tick; let the strategy react
@@ -35,8 +35,9 @@ class Strategy;
 /// when the strategy ends the run, or at the simulated-time limit; else step the world.
 class RunSession {
  public:
-  /// Builds the world and the domain; the tree is empty until a strategy builds it. Throws
-  /// world::WorldError for a scene the world cannot build.
+  /// Binds the domain (`options.domain`, by default the manipulation domain) to a fresh state;
+  /// the tree is empty until a strategy builds it. Throws world::WorldError for a scene the
+  /// world cannot build.
   RunSession(const Scenario& scenario, RunOptions options);
   RunSession(const RunSession&) = delete;
   RunSession& operator=(const RunSession&) = delete;
@@ -59,12 +60,14 @@ class RunSession {
   std::vector<planner::Literal> current_goals() const;
   /// The first goal of `current_goals()` that does not hold now, if any.
   std::optional<planner::Literal> first_unmet_goal();
+  /// Simulated seconds since the run started.
+  double now() const { return bound->time(); }
 
   const Scenario& scenario;
   RunOptions options;
-  world::Simulation sim;
-  planner::manipulation::ManipulationContext ctx;
-  planner::Domain domain;
+  const DomainBinding& binding;
+  std::unique_ptr<BoundDomain> bound;  ///< the domain over this run's state
+  planner::Domain& domain;             ///< `bound->domain()`
   bt::Tree tree;
   RunReport report;
   TraceWriter trace;
@@ -73,7 +76,9 @@ class RunSession {
   /// Watches for cycles without progress; a cycle the strategy cannot answer ends the run as
   /// a livelock, and a run cut off by its time limit reports what it was doing.
   ProgressMonitor progress;
-  WorldRecorder world_recorder;  ///< the trace's scene, poses, node tables and routes
+  /// The domain's own trace lines (the world's scene, poses, node tables and routes); may be
+  /// null.
+  std::unique_ptr<StateRecorder> state_recorder;
 
  private:
   bool has_tag(const std::string& object, const std::string& tag) const;

@@ -54,6 +54,16 @@ struct TreeFileSpec {
   SourceMark mark;             ///< where `file:` is written
 };
 
+/// A scheduled change of a domain without a world (`changes:`): at `time` (simulated seconds)
+/// the facts `removes` match stop holding and `adds` hold; it fires as the event `name`.
+struct FactChange {
+  std::string name;
+  double time = 0.0;
+  std::vector<planner::Literal> adds;
+  std::vector<planner::Literal> removes;
+  SourceMark mark;
+};
+
 /// How a run may end. `Livelock`: the progress monitor saw the robot repeat a cycle of actions
 /// without progress, and the planner had nothing left to change (progress_monitor.hpp).
 enum class Outcome { GoalReached, Unachievable, TimeLimit, Livelock };
@@ -129,6 +139,10 @@ struct Scenario {
   std::string description;
   std::uint64_t seed = 1;  ///< also `world.seed`; random ranges in the file are drawn from it
   world::SceneSpec world;
+  /// A domain without a world (`DomainBinding::has_world` false): the facts that hold at the
+  /// start (`facts:`) and the changes scheduled (`changes:`), for the domain to read.
+  std::vector<planner::Literal> facts;
+  std::vector<FactChange> changes;
   std::vector<GoalSpec> goals;
   std::vector<SafetySpec> safety;
   std::optional<TreeFileSpec> tree;

@@ -17,17 +17,47 @@ namespace {
 const std::vector<std::string> kTopLevelKeys = {
     "name",    "description", "seed",    "robot",   "physics", "floor",  "battery",
     "charger", "furniture",   "objects", "regions", "movers",  "events", "faults",
-    "goals",   "safety",      "tree",    "limits",  "expect"};
+    "goals",   "safety",      "tree",    "limits",  "expect",  "facts",  "changes"};
+
+// The sections that describe a simulated world, and those of a domain without one.
+const std::vector<std::string> kWorldKeys = {"robot",   "physics",   "floor",   "battery",
+                                             "charger", "furniture", "objects", "regions",
+                                             "movers",  "events",    "faults"};
+const std::vector<std::string> kSymbolicKeys = {"facts", "changes"};
 
 // A caller's mistake, not the file's: found before the file is read.
 void check_options(const LoadOptions& options) {
+  for (const ParameterType& t : options.types) {
+    if (is_known_parameter_type(t.name)) {
+      throw std::invalid_argument("parameter type '" + t.name +
+                                  "' is a scene type (object, region, arm, place, mover): give "
+                                  "the domain's own type another name");
+    }
+  }
   for (const PredicateSignature& p : options.predicates) {
     for (const std::string& type : p.param_types) {
-      if (!is_known_parameter_type(type)) {
+      if (!is_known_parameter_type(type) && find_parameter_type(options, type) == nullptr) {
         throw std::invalid_argument("predicate '" + p.name + "': unknown parameter type '" + type +
-                                    "' (use object, region, arm, place or mover)");
+                                    "' (use object, region, arm, place or mover, or declare it "
+                                    "in LoadOptions::types)");
       }
     }
+  }
+}
+
+// A file's sections must suit its domain: a world's, or the facts of a domain without one.
+void check_sections(const YamlReader& yaml, const Mapping& top, const LoadOptions& options) {
+  const std::vector<std::string>& foreign = options.has_world ? kSymbolicKeys : kWorldKeys;
+  for (const std::string& key : foreign) {
+    const auto v = top.get(key);
+    if (!v) continue;
+    yaml.fail(*v, options.has_world
+                      ? "the " + options.domain_name +
+                            " domain reads its state from the world (robot:, objects:, ...), "
+                            "not from '" +
+                            key + "'"
+                      : "the " + options.domain_name + " domain has no world: '" + key +
+                            "' does not apply (its state is given by facts: and changes:)");
   }
 }
 
@@ -72,8 +102,13 @@ Scenario load(const std::filesystem::path& file, const LoadOptions& options) {
   if (const auto v = top.get("name")) s.name = yaml.text(*v);
   if (const auto v = top.get("description")) s.description = yaml.text(*v);
 
-  s.world.robot =
-      read_robot(ctx, top.require("robot"), s.world.base_dir, s.robot_mark, s.robot_marks);
+  check_sections(yaml, top, options);
+  if (options.has_world) {
+    s.world.robot =
+        read_robot(ctx, top.require("robot"), s.world.base_dir, s.robot_mark, s.robot_marks);
+  }
+  if (const auto v = top.get("facts")) s.facts = read_facts(ctx, *v);
+  if (const auto v = top.get("changes")) s.changes = read_changes(ctx, *v);
   s.world.physics = read_physics(ctx, top.get("physics"), top.get("floor"));
   if (const auto v = top.get("battery")) {
     s.world.battery = read_battery(ctx, *v, s.limits.battery_low);

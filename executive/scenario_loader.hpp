@@ -25,11 +25,20 @@ class ScenarioError : public std::runtime_error {
   std::string message_;
 };
 
-/// A predicate the goals and safety conditions may use, with one type per parameter:
-/// "object", "region", "arm", "place" (an object, a region or the charger), "mover".
+/// A predicate the goals and safety conditions may use, with one type per parameter: a type
+/// of the scene ("object", "region", "arm", "place" (an object, a region or the charger),
+/// "mover"), whose arguments must name such an entity of the scenario, or one of the domain's
+/// own types (`LoadOptions::types`).
 struct PredicateSignature {
   std::string name;
   std::vector<std::string> param_types;
+};
+
+/// A parameter type a domain defines, with the names its arguments may take ("room": office,
+/// corridor, kitchen). No names: any name is accepted.
+struct ParameterType {
+  std::string name;
+  std::vector<std::string> values;
 };
 
 struct LoadOptions {
@@ -44,13 +53,22 @@ struct LoadOptions {
       arm_names;
   /// The action templates a fault's `action_fails` may name; empty: not checked.
   std::vector<std::string> action_templates;
+  /// The domain's own parameter types, beyond the scene's; none may reuse a scene type's name.
+  std::vector<ParameterType> types;
+  /// Whether the domain's state is a simulated world described by the file (`robot:` is
+  /// required; `objects:`, `events:`, ... may be given). A domain without one takes `facts:`
+  /// and `changes:` instead, and the world's sections are errors.
+  bool has_world = true;
+  /// The domain's name, for messages ("the office domain has no world").
+  std::string domain_name = "manipulation";
 };
 
 /// Reads and validates a scenario file (docs/scenario-format.md). Throws ScenarioError for
 /// malformed YAML, unknown keys, wrong types, unknown names (objects, regions, movers, arms,
 /// predicates, tags) and missing files; nothing else for any file content. Throws
 /// std::invalid_argument, before reading the file, when `options.predicates` uses a parameter
-/// type other than those PredicateSignature lists (a caller's mistake).
+/// type that is neither a scene type (PredicateSignature) nor one of `options.types`, or a
+/// type of `options.types` reuses a scene type's name (a caller's mistake).
 Scenario load_scenario(const std::filesystem::path& file, const LoadOptions& options = {});
 
 }  // namespace pabt::executive

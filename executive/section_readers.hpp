@@ -50,6 +50,9 @@ std::vector<world::FaultSpec> read_faults(LoadContext& ctx, const Item& item);
 // goal_readers.cpp
 /// `goals:`: at least one.
 std::vector<GoalSpec> read_goals(LoadContext& ctx, const Item& item);
+/// `facts:` and `changes:` of a domain without a world (fact_readers.cpp).
+std::vector<planner::Literal> read_facts(LoadContext& ctx, const Item& item);
+std::vector<FactChange> read_changes(LoadContext& ctx, const Item& item);
 std::vector<SafetySpec> read_safety(LoadContext& ctx, const Item& item);
 /// `limits:` into `limits` (whose `battery_low` it leaves alone).
 void read_limits(LoadContext& ctx, const Item& item, Limits& limits);

@@ -7,6 +7,7 @@
 
 #include "bt/observer.hpp"
 #include "bt/tree.hpp"
+#include "executive/domain_binding.hpp"
 #include "executive/scenario.hpp"
 #include "executive/trace_writer.hpp"
 #include "planner/manipulation/manipulation_context.hpp"
@@ -25,23 +26,23 @@ namespace pabt::executive {
 /// halt, an event or a fault, and at the end. Numbers are rounded (millimetres, milliradians,
 /// 1e-4 for quaternions) so the file stays small; nothing depends on wall-clock time, so the
 /// trace stays byte-identical per seed.
-class WorldRecorder final : public bt::TickObserver {
+class WorldRecorder final : public StateRecorder {
  public:
   WorldRecorder(TraceWriter& trace, const world::Simulation& sim,
                 const planner::manipulation::ManipulationContext& ctx, const bt::Tree& tree,
                 double poses_hz);
 
   /// The scene line and the first sample (after the trace's start line).
-  void start(const Scenario& scenario);
+  void start(const Scenario& scenario) override;
   /// Before a tick: the node table when the tree's structure changed since the last one.
-  void before_tick();
+  void before_tick() override;
   /// After the tick's own lines: the route a drive that started follows, and a pose sample
   /// when one is due or something happened.
-  void end_tick();
+  void end_tick() override;
   /// Something happened in the world (an event or a fault): sample at the next tick.
-  void world_report() { forced_ = true; }
+  void world_report() override { forced_ = true; }
   /// The last sample (before the trace's end line).
-  void finish();
+  void finish() override;
 
   void on_halt(const bt::Node& node) override;
   void on_action_start(const bt::Action& action) override;

@@ -9,21 +9,16 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "executive/manipulation_binding.hpp"
 #include "executive/scenario_loader.hpp"
 #include "executive/scene_check.hpp"
-#include "planner/manipulation/manipulation_domain.hpp"
 #include "world/robot_model.hpp"
 #include "world/world_error.hpp"
 
 namespace pabt::cli {
 
 executive::Scenario load(const std::filesystem::path& file, std::optional<std::uint64_t> seed) {
-  executive::LoadOptions options;
-  options.seed = seed;
-  for (const auto& p : planner::manipulation::manipulation_vocabulary()) {
-    options.predicates.push_back({p.name, p.param_types});
-  }
-  options.action_templates = planner::manipulation::manipulation_action_names();
+  executive::LoadOptions options = executive::manipulation_binding().load_options(seed);
   std::optional<world::RobotModel> robot;  // read once, for the arm names and the scene check
   options.arm_names = [&robot](const std::filesystem::path& urdf,
                                const world::PackageMap& packages) {

@@ -42,3 +42,34 @@ target_include_directories(pabt_property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(pabt_property_tests PRIVATE PABT_SOURCE_DIR="${PABT_SOURCE_ROOT}")
 gtest_discover_tests(pabt_property_tests TEST_PREFIX "property." PROPERTIES LABELS property
                      TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+# A user's own symbolic domain through the executive: the office robot of
+# examples/office_executive, built here from its sources. The example includes pabt as an
+# installed consumer does (<pabt/executive/...>); links in the build tree give the source
+# folders that prefix.
+set(PABT_PREFIXED_INCLUDE ${CMAKE_BINARY_DIR}/prefixed_include)
+file(MAKE_DIRECTORY ${PABT_PREFIXED_INCLUDE}/pabt)
+foreach(layer bt planner world executive)
+  file(CREATE_LINK ${PABT_SOURCE_ROOT}/${layer} ${PABT_PREFIXED_INCLUDE}/pabt/${layer} SYMBOLIC)
+endforeach()
+set(PABT_OFFICE_EXAMPLE ${PABT_SOURCE_ROOT}/examples/office_executive)
+add_library(pabt_office_example STATIC ${PABT_OFFICE_EXAMPLE}/office_binding.cpp)
+target_include_directories(pabt_office_example PUBLIC ${PABT_PREFIXED_INCLUDE})
+target_link_libraries(pabt_office_example PUBLIC pabt_executive PRIVATE pabt_options)
+
+pabt_add_unit_tests(pabt_domain_binding_tests LAYER executive
+  SOURCES domain_binding_test.cpp
+  LIBS pabt_office_example pabt_executive nlohmann_json::nlohmann_json)
+
+# The example's own program, as a consumer runs it: the scenario's expect: block decides the
+# exit code; trace, DOT snapshots and report are written.
+add_executable(run_office ${PABT_OFFICE_EXAMPLE}/run_office.cpp)
+target_link_libraries(run_office PRIVATE pabt_office_example pabt_options)
+foreach(executive pabt replan)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/office_${executive})
+  add_test(NAME examples.office_executive.${executive}
+           COMMAND run_office ${PABT_OFFICE_EXAMPLE}/coffee.yaml --executive ${executive}
+                   --trace ${out}/trace.jsonl --dot ${out}/dot --report ${out}/report.json)
+  set_tests_properties(examples.office_executive.${executive} PROPERTIES LABELS unit
+                       PASS_REGULAR_EXPRESSION "office_coffee: goal_reached.*expectations met")
+endforeach()

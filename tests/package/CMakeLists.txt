@@ -1,5 +1,5 @@
 # pabt as a package, end to end: install this build into a prefix inside the build tree, then
-# configure, build and run the two consumers of examples/ against that prefix only (the build
+# configure, build and run the three consumers of examples/ against that prefix only (the build
 # tree exports nothing, so find_package cannot fall back on it). Needs the whole build (the
 # install takes every library and the program); labelled "package".
 add_test(NAME package.install_and_consume

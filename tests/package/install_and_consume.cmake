@@ -75,3 +75,13 @@ if(NOT run_output MATCHES ": goal_reached after")
   message(FATAL_ERROR "run_scenario did not reach the goal:\n${run_output}")
 endif()
 message(STATUS "run_scenario: ${run_output}")
+
+# pabt::executive with a domain of the consumer's own (docs/writing-a-domain.md): the office
+# robot's symbolic domain through the installed run loop, with its expect: block.
+build_consumer(office_executive)
+run("office_executive" "${WORK}/office_executive/run_office"
+    "${SOURCE}/examples/office_executive/coffee.yaml" --trace "${WORK}/office_trace.jsonl")
+if(NOT run_output MATCHES "office_coffee: goal_reached after.*expectations met")
+  message(FATAL_ERROR "run_office did not meet its expectations:\n${run_output}")
+endif()
+message(STATUS "office_executive: ${run_output}")

@@ -1,0 +1,21 @@
+# The office robot serves a coffee (examples/office_executive, docs/writing-a-domain.md). The
+# robot starts in the office; the coffee machine is in the kitchen, behind a door off the
+# corridor. Only the goal is given: PA-BT grows the tree that drives to the corridor, opens
+# the door, enters the kitchen, brews and brings the coffee back. The door swings shut while
+# the robot is on its way in: the precondition `door_open(kitchen_door)` fails under the
+# running GoTo(kitchen), which is halted, and the subtree that opened the door opens it again
+# (no new expansion: the tree already knows how).
+name: office_coffee
+facts: [robot_at(office)]
+changes:
+  - {name: door_swings_shut, at: 4.0, removes: [door_open(kitchen_door)]}
+goals: [served(coffee)]
+limits: {max_sim_time: 60}
+expect:
+  outcome: goal_reached
+  max_sim_time: 20
+  first_action: GoTo(corridor)
+  facts:
+    - event_fired: door_swings_shut
+    - halted: GoTo(kitchen)
+    - action_order: [OpenDoor(kitchen_door), GoTo(kitchen), MakeCoffee(coffee), Serve(coffee)]
