@@ -6,11 +6,27 @@
 namespace pabt::planner {
 
 void Domain::add_predicate(PredicateDef predicate) {
+  if (predicate.name.empty()) throw std::invalid_argument("a predicate needs a name");
+  // A predicate without its closure would fail only when a condition of it is first ticked.
+  if (!predicate.bind) {
+    throw std::invalid_argument("predicate '" + predicate.name +
+                                "' has no bind: give the closure that evaluates its literals");
+  }
   std::string name = predicate.name;
   predicates_.insert_or_assign(std::move(name), std::move(predicate));
 }
 
 void Domain::add_template(ActionTemplate action_template) {
+  if (action_template.name.empty()) throw std::invalid_argument("an action template needs a name");
+  if (!action_template.instantiate) {
+    throw std::invalid_argument("action template '" + action_template.name +
+                                "' has no instantiate: give the function that returns its "
+                                "instances for a goal");
+  }
+  if (action_template.achieves.empty()) {
+    throw std::invalid_argument("action template '" + action_template.name +
+                                "' achieves nothing: list the predicates its instances add");
+  }
   templates_.push_back(std::move(action_template));
 }
 

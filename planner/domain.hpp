@@ -84,7 +84,11 @@ std::vector<std::string> port_names(const PredicateDef& predicate);
 /// The planner's model of the world: predicates and action templates.
 class Domain {
  public:
+  /// Adds (or replaces) a predicate. Throws std::invalid_argument for one without a name or a
+  /// `bind`: a domain that forgets a closure fails when it is built, not at its first tick.
   void add_predicate(PredicateDef predicate);
+  /// Adds a template. Throws std::invalid_argument for one without a name, an `instantiate`
+  /// or anything in `achieves` (the planner would never ask it).
   void add_template(ActionTemplate action_template);
 
   const PredicateDef* predicate(std::string_view name) const;

@@ -4,6 +4,7 @@ pabt_add_unit_tests(pabt_core_tests LAYER core
   SOURCES
     conflict_test.cpp
     dead_precondition_resample_test.cpp
+    domain_checks_test.cpp
     stale_subtree_refresh_test.cpp
     example_7_3_test.cpp
     fault_tolerance_test.cpp
