@@ -4,8 +4,8 @@
 // when not, 2 for a bad file.
 
 #include <pabt/executive/executive.hpp>
+#include <pabt/executive/manipulation_binding.hpp>
 #include <pabt/executive/scenario_loader.hpp>
-#include <pabt/planner/manipulation/manipulation_domain.hpp>
 #include <pabt/world/robot_model.hpp>
 
 #include <cstdlib>
@@ -19,11 +19,7 @@ namespace {
 
 pabt::executive::Scenario load(const std::filesystem::path& file,
                                std::optional<std::uint64_t> seed) {
-  pabt::executive::LoadOptions options;
-  options.seed = seed;
-  for (const auto& p : pabt::planner::manipulation::manipulation_vocabulary()) {
-    options.predicates.push_back({p.name, p.param_types});
-  }
+  pabt::executive::LoadOptions options = pabt::executive::manipulation_binding().load_options(seed);
   options.arm_names = [](const std::filesystem::path& urdf,
                          const pabt::world::PackageMap& packages) {
     const pabt::world::RobotModel robot =
