@@ -61,8 +61,10 @@ pabt_add_unit_tests(pabt_domain_binding_tests LAYER executive
   SOURCES domain_binding_test.cpp
   LIBS pabt_office_example pabt_executive nlohmann_json::nlohmann_json)
 
-# The example's own program, as a consumer runs it: the scenario's expect: block decides the
-# exit code; trace, DOT snapshots and report are written.
+# The example's own program, as a consumer runs it, with trace, DOT snapshots and report: under
+# PA-BT the scenario's expect: block decides (it describes PA-BT's run: GoTo(kitchen) halted by
+# the tree when the door shuts); the baseline, whose GoTo(kitchen) fails there instead, must
+# reach the goal.
 add_executable(run_office ${PABT_OFFICE_EXAMPLE}/run_office.cpp)
 target_link_libraries(run_office PRIVATE pabt_office_example pabt_options)
 foreach(executive pabt replan)
@@ -70,6 +72,8 @@ foreach(executive pabt replan)
   add_test(NAME examples.office_executive.${executive}
            COMMAND run_office ${PABT_OFFICE_EXAMPLE}/coffee.yaml --executive ${executive}
                    --trace ${out}/trace.jsonl --dot ${out}/dot --report ${out}/report.json)
-  set_tests_properties(examples.office_executive.${executive} PROPERTIES LABELS unit
-                       PASS_REGULAR_EXPRESSION "office_coffee: goal_reached.*expectations met")
 endforeach()
+set_tests_properties(examples.office_executive.pabt PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "office_coffee: goal_reached.*expectations met")
+set_tests_properties(examples.office_executive.replan PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "office_coffee: goal_reached after")
