@@ -54,7 +54,9 @@ class BoundManipulation final : public BoundDomain {
 
  private:
   world::Simulation sim_;
-  planner::manipulation::ManipulationContext ctx_;
+  // Mutable: why_false (a const question) sweeps routes with the context's caches, as the
+  // path_clear condition itself does.
+  mutable planner::manipulation::ManipulationContext ctx_;
   planner::Domain domain_;
   std::optional<planner::manipulation::ManipulationContext::PlanningScope> scope_;
 };
