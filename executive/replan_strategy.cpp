@@ -199,7 +199,8 @@ bool ReplanStrategy::replan(std::optional<Outcome>& outcome) {
   record.cpu_seconds = plan.cpu_seconds;
   run_.report.plans.push_back(record);
   if (!plan.found) {
-    end_unachievable(plan.failed_goal, plan.reason, outcome);
+    // What blocks is named, as PA-BT names it: the route, not the goal above it.
+    end_unachievable(plan.blocked_at.value_or(plan.failed_goal), plan.reason, outcome);
     return false;
   }
 

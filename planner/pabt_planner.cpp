@@ -286,8 +286,9 @@ RefineResult PabtPlanner::refine() {
     recorder_->clear();  // the tree changed: what failed is known again after the next tick
     return r;
   };
-  const auto attempt_of = [this](int tries) {
-    return "attempt " + std::to_string(tries) + " of " +
+  // Retries, not attempts: "retry 3 of 3" is the action's last start (its fourth attempt).
+  const auto retry_of = [this](int tries) {
+    return "retry " + std::to_string(tries) + " of " +
            std::to_string(limits_.max_retries_per_action);
   };
   auto expand_candidate = [&](const Candidate& c, bool duplicate) -> std::optional<RefineResult> {
@@ -340,15 +341,16 @@ RefineResult PabtPlanner::refine() {
     bt::Node* node = tree_.find(id);
     if (node == nullptr || !tree_.is_attached(*node)) continue;
     int& tries = retries_[id];
-    if (tries >= limits_.max_retries_per_action) {
-      // It failed on its last attempt: never start it again (its subtree moves on).
+    auto* planned = dynamic_cast<PlannedAction*>(node);
+    if (tries >= limits_.max_retries_per_action || (planned != nullptr && planned->gave_up())) {
+      // It failed on its last attempt, or on a bound of its own that a retry cannot change:
+      // never start it again (its subtree moves on).
       if (auto* action = dynamic_cast<bt::Action*>(node)) action->retire();
       continue;
     }
     ++tries;
     RefineResult r;
     r.action = std::string(node->name());
-    auto* planned = dynamic_cast<PlannedAction*>(node);
     if (planned != nullptr && planned->resample()) {
       r.kind = RefineResult::Kind::Resampled;
       ++stats_.resamples;
@@ -356,7 +358,7 @@ RefineResult PabtPlanner::refine() {
       r.kind = RefineResult::Kind::Retried;
       ++stats_.retries;
     }
-    r.reason = attempt_of(tries);
+    r.reason = retry_of(tries);
     return finish(std::move(r));
   }
 
@@ -385,7 +387,7 @@ RefineResult PabtPlanner::refine() {
     r.kind = RefineResult::Kind::Resampled;
     r.action = std::string(planned->name());
     r.reason =
-        "no way to " + c.node->literal().to_string() + " with its samples; " + attempt_of(tries);
+        "no way to " + c.node->literal().to_string() + " with its samples; " + retry_of(tries);
     return finish(std::move(r));
   }
 
@@ -444,11 +446,16 @@ std::optional<std::pair<Literal, std::string>> PabtPlanner::exhausted_subtree(
       all_retired = action != nullptr && action->retired();
       if (!all_retired) break;
       std::string failed;
-      if (const auto* planned = dynamic_cast<const PlannedAction*>(action))
-        failed = planned->why_failed();
+      const auto* planned = dynamic_cast<const PlannedAction*>(action);
+      if (planned != nullptr) failed = planned->why_failed();
+      // Attempts, not retries: the first run and each retry after it.
+      const auto tries = retries_.find(action->id());
+      const int attempts = 1 + (tries == retries_.end() ? 0 : tries->second);
+      const bool gave_up = planned != nullptr && planned->gave_up();
       why += (why.empty() ? "" : "; ") + std::string(action->name()) + " failed on attempt " +
-             std::to_string(limits_.max_retries_per_action) + " of " +
-             std::to_string(limits_.max_retries_per_action) +
+             std::to_string(attempts) +
+             (gave_up ? std::string(", and gave up")
+                      : " of " + std::to_string(limits_.max_retries_per_action + 1)) +
              (failed.empty() ? std::string() : ": " + failed);
     }
     if (all_retired) return std::make_pair(c->node->literal(), "every way was tried: " + why);

@@ -23,12 +23,15 @@ std::string seconds_text(double s) {
 }
 
 // Why `literal` cannot be reached from the world now even with delete effects ignored: the
-// first achiever's first unreachable precondition, down to a literal nothing achieves.
+// first achiever's first unreachable precondition, down to a literal nothing achieves, which
+// is put in `cause`.
 std::string explain_unreachable(const RelevantActions& p, const std::vector<double>& cost,
-                                LiteralId literal, std::set<LiteralId>& seen, int depth = 0) {
+                                LiteralId literal, std::set<LiteralId>& seen,
+                                std::optional<LiteralId>& cause, int depth = 0) {
   const std::string name = p.literals[literal].to_string();
   if (!seen.insert(literal).second) return name + " (which needs itself)";
   if (const auto it = p.why_not.find(literal); it != p.why_not.end()) {
+    cause = literal;
     return depth == 0 ? it->second : name + ": " + it->second;
   }
   for (const GroundAction& a : p.actions) {
@@ -37,7 +40,7 @@ std::string explain_unreachable(const RelevantActions& p, const std::vector<doub
       if (cost[pre] != kUnreachable) continue;
       const std::string head = a.instance.name + " needs " + p.literals[pre].to_string();
       if (depth >= 6) return head;
-      return head + ", and " + explain_unreachable(p, cost, pre, seen, depth + 1);
+      return head + ", and " + explain_unreachable(p, cost, pre, seen, cause, depth + 1);
     }
   }
   return name + " cannot be reached";
@@ -126,8 +129,10 @@ SequencePlan SequencePlanner::plan(const std::vector<Literal>& goals_in) const {
     for (LiteralId g : p.goals) {
       if (cost[g] != kUnreachable) continue;
       std::set<LiteralId> seen;
+      std::optional<LiteralId> cause;
       out.failed_goal = p.literals[g];
-      out.reason = explain_unreachable(p, cost, g, seen);
+      out.reason = explain_unreachable(p, cost, g, seen, cause);
+      if (cause) out.blocked_at = p.literals[*cause];
       break;
     }
     return finish(std::move(out));

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,11 @@ struct SequencePlan {
 
   Literal failed_goal;  ///< not found: the goal the search names (see `SequencePlanner`)
   std::string reason;   ///< not found: why
+  /// Not found because nothing achieves this literal from the world now (the end of
+  /// `reason`'s chain of needs: `path_clear(cube)` below the goal `in_region(cube, goal_zone)`,
+  /// a mover parked on the route): what blocks, for the report; nullopt when the search failed
+  /// otherwise.
+  std::optional<Literal> blocked_at;
 
   std::size_t instantiations = 0;  ///< literals whose achievers were computed (each once)
   std::size_t literals = 0;        ///< literals of the ground problem

@@ -128,28 +128,49 @@ std::vector<WorldAction::Step> RechargeAction::script() {
 
 bool WaitAction::blocked_by_a_mover_or_nothing() {
   const auto blocker = ctx_.route_blocker(place_);
+  blocked_ = blocker.has_value();
+  if (!blocked_ && !blocker_.empty()) waits_->cleared(blocker_);  // it moved on
   if (blocker && !blocker->body.empty()) blocker_ = blocker->body;
   return !blocker || blocker->category == world::BodyCategory::Mover;
 }
 
-bt::Status WaitAction::on_start() {
-  started_ = ctx_.sim().time();
-  if (blocked_by_a_mover_or_nothing()) return bt::Status::Running;
-  failure_ = "the route to '" + place_ + "' is blocked by '" + blocker_ + "', not by a mover";
+std::optional<bt::Status> WaitAction::give_up_if_spent() {
+  if (!blocked_ || !waits_->spent(blocker_)) return std::nullopt;
+  char waited[32];
+  std::snprintf(waited, sizeof waited, "%.1f s", waits_->waited(blocker_));
+  failure_ = "the route to '" + place_ + "' is still blocked by '" + blocker_ + "' after " +
+             waited + " of waiting for it (limits.wait_timeout)";
+  gave_up_ = true;
   return bt::Status::Failure;
 }
 
-bt::Status WaitAction::on_running() {
+bt::Status WaitAction::on_start() {
+  last_ = ctx_.sim().time();
+  gave_up_ = false;
   if (!blocked_by_a_mover_or_nothing()) {
     failure_ = "the route to '" + place_ + "' is blocked by '" + blocker_ + "', not by a mover";
     return bt::Status::Failure;
   }
-  if (ctx_.sim().time() - started_ <= ctx_.params().wait_timeout) return bt::Status::Running;
-  char waited[32];
-  std::snprintf(waited, sizeof waited, "%.1f s", ctx_.params().wait_timeout);
-  failure_ = "the route to '" + place_ + "' is still blocked by '" + blocker_ + "' after " +
-             waited + " (limits.wait_timeout)";
-  return bt::Status::Failure;
+  if (auto spent = give_up_if_spent()) return *spent;
+  return bt::Status::Running;
+}
+
+bt::Status WaitAction::on_running() {
+  const double now = ctx_.sim().time();
+  if (!blocked_by_a_mover_or_nothing()) {
+    failure_ = "the route to '" + place_ + "' is blocked by '" + blocker_ + "', not by a mover";
+    return bt::Status::Failure;
+  }
+  if (blocked_) waits_->charge(blocker_, now - last_);
+  last_ = now;
+  if (auto spent = give_up_if_spent()) return *spent;
+  return bt::Status::Running;
+}
+
+void WaitAction::on_halted() {
+  // Halted because the route is clear (the usual end of a wait): the mover has moved on, and
+  // the next wait for it starts afresh. Halted for another reason, the time waited stays.
+  blocked_by_a_mover_or_nothing();
 }
 
 }  // namespace pabt::planner::manipulation

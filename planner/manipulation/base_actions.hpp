@@ -1,9 +1,12 @@
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "planner/manipulation/wait_ledger.hpp"
 #include "planner/manipulation/world_action.hpp"
 
 namespace pabt::planner::manipulation {
@@ -71,24 +74,36 @@ class RechargeAction final : public WorldAction {
 };
 
 /// WaitUntilClear(place): stand still while a moving obstacle crosses the route; the PPA
-/// subtree above stops it as soon as `path_clear(place)` holds. Fails after
-/// `DomainParams::wait_timeout` seconds, and at once when what blocks the route now is not a
-/// mover (the cleaner has passed, but an object stands on the route): waiting cannot clear
-/// that, and the time is better spent on the subtree's other ways to clear it.
+/// subtree above stops it as soon as `path_clear(place)` holds. Fails when the robot has waited
+/// for the mover that blocks the route longer than `DomainParams::wait_timeout` all told
+/// (`WaitLedger`: per mover, over every wait node and attempt, since the mover was last seen
+/// out of the way), and then gives up (`gave_up`): a retry would only fail again. Fails at once
+/// when what blocks the route now is not a mover (the cleaner has passed, but an object stands
+/// on the route): waiting cannot clear that, and the time is better spent on the subtree's
+/// other ways to clear it.
 class WaitAction final : public PlannedAction {
  public:
-  WaitAction(ManipulationContext& ctx, std::string place) : ctx_(ctx), place_(std::move(place)) {}
+  WaitAction(ManipulationContext& ctx, std::shared_ptr<WaitLedger> waits, std::string place)
+      : ctx_(ctx), waits_(std::move(waits)), place_(std::move(place)) {}
+  bool gave_up() const override { return gave_up_; }
 
  private:
   bt::Status on_start() override;
   bt::Status on_running() override;
-  void on_halted() override {}
+  void on_halted() override;
+  /// Looks at the route now: true when a mover or nothing blocks it (remembering which mover,
+  /// and telling the ledger when the route is clear).
   bool blocked_by_a_mover_or_nothing();
+  /// Fails when the wait for the mover is spent.
+  std::optional<bt::Status> give_up_if_spent();
   std::string why_failed() const override { return failure_; }
   ManipulationContext& ctx_;
+  std::shared_ptr<WaitLedger> waits_;
   std::string place_;
-  double started_ = 0.0;
+  double last_ = 0.0;    // when the wait was last charged to the ledger
   std::string blocker_;  // what blocked the route last
+  bool blocked_ = true;  // whether anything blocked it at the last look
+  bool gave_up_ = false;
   std::string failure_;
 };
 

@@ -1,6 +1,7 @@
 #include "planner/manipulation/manipulation_domain.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "planner/manipulation/arm_actions.hpp"
@@ -329,15 +330,24 @@ ActionTemplate push_aside(ManipulationContext& ctx) {
           lit("path_clear", {"place"})};
 }
 
-ActionTemplate wait_until_clear(ManipulationContext& ctx) {
+// One ledger for every wait of the run: the bound is per mover, over every route it blocks.
+ActionTemplate wait_until_clear(ManipulationContext& ctx, std::shared_ptr<WaitLedger> waits) {
   return {"WaitUntilClear",
           {"path_clear"},
-          [&ctx](const Literal& goal, std::string& why_not) -> std::vector<ActionInstance> {
+          [&ctx, waits](const Literal& goal, std::string& why_not) -> std::vector<ActionInstance> {
             const std::string& place = goal.args[0];
             const auto b = blocker_of(ctx, place, why_not);
             if (!b) return {};
             if (b->category != world::BodyCategory::Mover) {
               why_not = "'" + b->body + "' does not move by itself";
+              return {};
+            }
+            if (waits->spent(b->body)) {
+              char waited[32];
+              std::snprintf(waited, sizeof waited, "%.1f s", waits->waited(b->body));
+              why_not = "the mover '" + b->body + "' blocks the route to '" + place +
+                        "' and did not move on in " + waited +
+                        " of waiting for it (limits.wait_timeout)";
               return {};
             }
             return {{"WaitUntilClear(" + place + ")",
@@ -346,7 +356,7 @@ ActionTemplate wait_until_clear(ManipulationContext& ctx) {
                      {lit("path_clear", {place})},
                      {},
                      5.0,
-                     make<WaitAction>(std::ref(ctx), place),
+                     make<WaitAction>(std::ref(ctx), waits, place),
                      {place}}};
           },
           "Wait while a moving obstacle crosses the route.",
@@ -424,10 +434,11 @@ std::vector<std::string> manipulation_action_names() {
 Domain make_manipulation_domain(ManipulationContext& ctx) {
   Domain d;
   add_predicates(d, ctx);
-  for (auto make_template : {move_to, pick_top, pick_side, place, put_down, move_aside, push_aside,
-                             wait_until_clear, go_to, recharge}) {
+  for (auto make_template : {move_to, pick_top, pick_side, place, put_down, move_aside, push_aside})
     d.add_template(make_template(ctx));
-  }
+  d.add_template(wait_until_clear(ctx, std::make_shared<WaitLedger>(ctx.params().wait_timeout)));
+  for (auto make_template : {go_to, recharge})
+    d.add_template(make_template(ctx));
   return d;
 }
 

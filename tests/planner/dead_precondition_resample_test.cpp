@@ -158,8 +158,8 @@ TEST_F(DeadPrecondition, ResamplesThatNeverHelpEndUnachievableAfterTheRetryBound
   ASSERT_TRUE(outcome.unachievable.has_value()) << "ended within the tick budget, no hang";
   EXPECT_THAT(kinds(outcome), ElementsAre("Expanded", "Resampled", "Resampled", "Unachievable"));
   EXPECT_EQ(outcome.refinements[1].action, "Place(spot#1)");
-  EXPECT_THAT(outcome.refinements[1].reason, HasSubstr("attempt 1 of 2"));
-  EXPECT_THAT(outcome.refinements[2].reason, HasSubstr("attempt 2 of 2"));
+  EXPECT_THAT(outcome.refinements[1].reason, HasSubstr("retry 1 of 2"));
+  EXPECT_THAT(outcome.refinements[2].reason, HasSubstr("retry 2 of 2"));
   EXPECT_EQ(outcome.unachievable->condition.to_string(), "near(spot#1)");
   EXPECT_THAT(outcome.unachievable->reason, HasSubstr("no base pose reaches 'spot#1'"));
   EXPECT_EQ(world.resample_calls, 2) << "exactly max_retries_per_action resamples";

@@ -251,6 +251,9 @@ TEST(SequencePlannerFailure, AMissingPreconditionDeepDownIsExplained) {
   EXPECT_EQ(plan.failed_goal.to_string(), "goal");
   EXPECT_THAT(plan.reason, HasSubstr("a needs b, and b needs key, and key: no action template "
                                      "achieves 'key'"));
+  // What blocks, for the report: the literal at the end of the chain, not the goal.
+  ASSERT_TRUE(plan.blocked_at.has_value());
+  EXPECT_EQ(plan.blocked_at->to_string(), "key");
   EXPECT_EQ(plan.instantiations, 3u);
 }
 
