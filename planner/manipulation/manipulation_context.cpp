@@ -1,5 +1,7 @@
 #include "planner/manipulation/manipulation_context.hpp"
 
+#include "planner/manipulation/mover_checks.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -315,8 +317,16 @@ std::optional<world::PathBlocker> ManipulationContext::route_blocker(std::string
   // With the arms as they will be on the drive (tucked), not as they are now: an arm still out
   // from a put-down sweeps wider than the robot that drives, and "blocks" the route with a
   // cube it would pass.
-  return sim_.collision_scene().first_base_path_blocker(path, travel_configuration(), ignore,
-                                                        params_.path_check_resolution);
+  if (auto on_route = sim_.collision_scene().first_base_path_blocker(
+          path, travel_configuration(), ignore, params_.path_check_resolution)) {
+    return on_route;
+  }
+  // The end of the way: a mover standing over the place itself (a cart parked on the dock).
+  const auto point = place_point(place);
+  if (const auto mover = point ? mover_over(sim_, *point) : std::nullopt) {
+    return world::PathBlocker{*mover, world::BodyCategory::Mover, path.size() - 2, path.back()};
+  }
+  return std::nullopt;
 }
 
 // ---- reaching -----------------------------------------------------------------------------
@@ -505,9 +515,10 @@ bool ManipulationContext::reachable(std::string_view arm_name, std::string_view 
   const bool is_object = sim_.object_exists(place);
   const bool every_family = is_object && bound_for_every_grasp_family(*arm, place, *point);
   key += "|" + held.value_or("") + (every_family ? "|every family" : "");
-  if (auto it = reach_cache_.find(key); it != reach_cache_.end() &&
-                                        near_pose(it->second.base, base) &&
-                                        (it->second.target - *point).norm() < 1e-3) {
+  // A mover that has moved since may have left the arm's way (or come into it).
+  if (auto it = reach_cache_.find(key);
+      it != reach_cache_.end() && near_pose(it->second.base, base) &&
+      (it->second.target - *point).norm() < 1e-3 && movers_still(sim_, it->second.movers)) {
     return it->second.reachable;
   }
   bool ok = false;
@@ -522,7 +533,8 @@ bool ManipulationContext::reachable(std::string_view arm_name, std::string_view 
   } else {
     ok = plan_release(*arm, *point + Eigen::Vector3d(0, 0, 0.1), base).has_value();
   }
-  reach_cache_.insert_or_assign(std::move(key), ReachCacheEntry{base, *point, ok});
+  reach_cache_.insert_or_assign(std::move(key),
+                                ReachCacheEntry{base, *point, ok, mover_positions(sim_)});
   return ok;
 }
 
@@ -633,6 +645,10 @@ BaseGoals ManipulationContext::sample_base_poses(std::size_t arm, std::string_vi
   options.max_tries = static_cast<std::size_t>(params_.base_pose_tries);
   Stopwatch sw;
   const PlanningScope planning(*this);
+  // Movers are left out of the reach tests, as they are of the base's validity and the routes:
+  // a cart standing over the place now does not make it unreachable for good. `path_clear`
+  // sees it there, and the tree waits for it to leave.
+  const MoversIgnored movers_ignored(*this);
   // The search for a pose from which both families reach gets a third of the tries: when it
   // finds none in those, there is seldom one (a can too low for side grasps), and each of its
   // tries costs two grasp tests. It looks on the robot's side only: a pose from which one
@@ -663,7 +679,11 @@ bool ManipulationContext::arm_config_free(std::size_t arm, const world::Pose2& b
   count_collision_check();
   world::ArmJoints all = sim_.joints();
   all[arm].assign(q.begin(), q.end());
-  return !sim_.collision_scene().arm_config_collision(arm, base, all, ignore);
+  if (movers_ignored_ == 0)
+    return !sim_.collision_scene().arm_config_collision(arm, base, all, ignore);
+  world::IgnoreSet without_movers = ignore;
+  without_movers.add(world::BodyCategory::Mover);
+  return !sim_.collision_scene().arm_config_collision(arm, base, all, without_movers);
 }
 
 bool ManipulationContext::robot_free(const world::Pose2& base, const world::ArmJoints& q,

@@ -138,6 +138,20 @@ class ManipulationContext {
     ManipulationContext& ctx_;
   };
 
+  /// While one lives, the context's arm checks (`arm_config_free`, and so the reach tests of
+  /// `plan_grasp` and `plan_release`) leave movers out: for sampling what stays valid after a
+  /// mover has passed. Scopes nest.
+  class MoversIgnored {
+   public:
+    explicit MoversIgnored(ManipulationContext& ctx) : ctx_(ctx) { ++ctx_.movers_ignored_; }
+    ~MoversIgnored() { --ctx_.movers_ignored_; }
+    MoversIgnored(const MoversIgnored&) = delete;
+    MoversIgnored& operator=(const MoversIgnored&) = delete;
+
+   private:
+    ManipulationContext& ctx_;
+  };
+
   std::optional<std::size_t> arm_index(std::string_view arm) const;
   /// What the robot looks like while it drives: every working arm in its travel
   /// configuration (its start configuration: the base actions tuck the arms first), a broken
@@ -165,8 +179,9 @@ class ManipulationContext {
   /// up as a blocker of `path_clear` instead of making the place unreachable.
   std::optional<Route> plan_route(const world::Pose2& goal, const world::IgnoreSet& ignore);
   /// The first movable body (object or mover) that the rest of the route to `place` runs
-  /// into, ignoring what the robot holds and the place's own object; nullopt when clear. A
-  /// place without a route is not clear: "blocked" by an empty name.
+  /// into, ignoring what the robot holds and the place's own object, or else a mover standing
+  /// over the place itself (`mover_over`); nullopt when clear. A place without a route is not
+  /// clear: "blocked" by an empty name.
   std::optional<world::PathBlocker> route_blocker(std::string_view place);
   /// What is left of a route from the base's current pose: the current pose, then the
   /// waypoints after the route point nearest to it. Empty when the base is farther than
@@ -279,6 +294,7 @@ class ManipulationContext {
     world::Pose2 base;
     Eigen::Vector3d target;
     bool reachable = false;
+    std::vector<Eigen::Vector3d> movers;  ///< where the movers were (`mover_positions`)
   };
 
   world::Simulation& sim_;
@@ -299,6 +315,7 @@ class ManipulationContext {
   world::ArmJoints travel_joints_;
   MotionStats stats_;
   int planning_depth_ = 0;  ///< open `PlanningScope`s
+  int movers_ignored_ = 0;  ///< open `MoversIgnored` scopes
   std::uint32_t query_counter_ = 0;
 };
 

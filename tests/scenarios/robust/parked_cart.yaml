@@ -2,9 +2,11 @@ name: parked_cart
 description: >
   Written from the docs alone (issue 19): a partition with one door splits the room; the cube
   is on the robot's side, the goal region on the other. A cart drives into the doorway and
-  parks there for good. Waiting is bounded (limits.wait_timeout), WaitUntilClear is not
-  started again after its last attempt, and the run ends unachievable naming the route and
-  the cart, not the top goal.
+  parks there for good. Waiting is bounded (limits.wait_timeout) per mover, not per wait node:
+  once the robot has waited 8 s for the cart, no WaitUntilClear for it is started again, not
+  for the new placements and routes drawn behind the same door either (before, each brought a
+  fresh 4 x 8 s wait: unachievable only at 133 s), and the run ends unachievable soon after,
+  naming the route and the cart, not the top goal.
 seed: 3
 
 robot:
@@ -39,7 +41,7 @@ limits: {max_sim_time: 300, wait_timeout: 8}
 
 expect:
   outcome: unachievable
-  max_sim_time: 140
+  max_sim_time: 30
   unachievable_condition: "path_clear(*)"
   failure_class: "unachievable:path_clear"
   facts:
