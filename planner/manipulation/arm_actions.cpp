@@ -104,8 +104,15 @@ std::optional<Eigen::Isometry3d> sample_free_placement(ManipulationContext& ctx,
   };
   PlacementOptions options;
   options.max_tries = static_cast<std::size_t>(ctx.params().placement_tries);
-  const auto samples =
+  auto samples =
       sample_placement(ctx.sim().object_spec(object).shape, region, free, ctx.rng(), options);
+  if (!samples.found() && !ctx.sim().mover_names().empty()) {
+    // A spot clear of the movers is best; with none (a cart parked over the whole region), a
+    // spot under one: movers leave, and `path_clear` of the placement waits for it to.
+    ignore.add(world::BodyCategory::Mover);
+    samples =
+        sample_placement(ctx.sim().object_spec(object).shape, region, free, ctx.rng(), options);
+  }
   if (!samples.found()) {
     if (why_not != nullptr) *why_not = samples.failure_reason;
     return std::nullopt;

@@ -7,6 +7,7 @@ pabt_add_unit_tests(pabt_core_tests LAYER core
     stale_subtree_refresh_test.cpp
     example_7_3_test.cpp
     fault_tolerance_test.cpp
+    give_up_test.cpp
     literal_test.cpp
     safety_test.cpp
     sequence_planner_test.cpp
@@ -17,6 +18,7 @@ pabt_add_unit_tests(pabt_core_tests LAYER core
 pabt_add_unit_tests(pabt_planner_tests LAYER planner
   SOURCES
     manipulation_domain_test.cpp
+    wait_bound_test.cpp
   LIBS pabt::manipulation)
 
 # planner/ geometry: motion planning, IK and samplers (pabt_motion). The FCL scene of

@@ -397,7 +397,9 @@ TEST_F(DomainFixture, WaitUntilClearFailsAtOnceWhenAnObjectBlocksTheRoute) {
   sim.advance(1.0);  // the ball is rolled onto the way
   ASSERT_EQ(ctx.route_blocker("zone#1").value_or(world::PathBlocker{}).body, "ball");
   bt::Tree tree{[this] { return sim.time(); }};
-  tree.set_root(tree.adopt(std::make_unique<WaitAction>(ctx, "zone#1"), "WaitUntilClear(zone#1)"));
+  tree.set_root(
+      tree.adopt(std::make_unique<WaitAction>(ctx, std::make_shared<WaitLedger>(30.0), "zone#1"),
+                 "WaitUntilClear(zone#1)"));
   tree.tick();  // starts it (starts are applied after the tick's halts)
   EXPECT_EQ(status_name(tree.tick()), "FAILURE") << "within the same instant, without waiting";
 }
