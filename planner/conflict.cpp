@@ -57,7 +57,31 @@ std::optional<ConflictReport> leftmost_conflict_in(const bt::ControlNode& parent
   return std::nullopt;
 }
 
+// The child of the root that holds `n` (`n` itself when it is one), or null when `n` is the
+// root or the root is not a Sequence.
+bt::Node* goal_subtree_of(const bt::Tree& tree, bt::Node& n) {
+  bt::Node* goal = &n;
+  while (goal->parent() != nullptr && goal->parent() != tree.root())
+    goal = goal->parent();
+  return goal->parent() != nullptr && is_sequence(goal->parent()) ? goal : nullptr;
+}
+
 }  // namespace
+
+bool move_goal_ahead(bt::Tree& tree, bt::Node& subtree, const std::vector<ActionEffects>& effects,
+                     const LiteralIndex& literals, std::size_t protected_root_children,
+                     std::vector<PriorityMove>& moves) {
+  bt::Node* goal = goal_subtree_of(tree, subtree);
+  if (goal == nullptr) return false;
+  bt::ControlNode& root = *goal->parent();
+  const auto conflict = leftmost_conflict_in(root, *goal, effects, literals);
+  if (!conflict) return false;
+  bt::Node* undone = tree.find(conflict->blocked_by);
+  if (undone == nullptr || root.index_of(*undone) < protected_root_children) return false;
+  tree.move_before(*goal, *undone);
+  moves.push_back({PriorityMove::Kind::Left, goal->id(), root.id(), root.index_of(*goal)});
+  return true;
+}
 
 void LiteralIndex::add(const LiteralCondition& condition) {
   if (by_id_.size() <= condition.id()) by_id_.resize(condition.id() + 1, nullptr);
@@ -109,6 +133,11 @@ bool increase_priority(bt::Tree& tree, bt::Node& subtree, const std::vector<Acti
   auto record = [&](PriorityMove::Kind kind) {
     moves.push_back({kind, unit->id(), unit->parent()->id(), unit->parent()->index_of(*unit)});
   };
+  // Between goals, the goal that undoes another moves ahead of it whole, first: the levels
+  // below then only order its own steps.
+  if (max_moves > 0 &&
+      move_goal_ahead(tree, subtree, effects, literals, protected_root_children, moves))
+    --max_moves;
   for (int step = 0; step < max_moves; ++step) {
     const std::optional<ConflictReport> conflict = find_conflict(*unit, effects, literals);
     if (!conflict) return true;

@@ -55,10 +55,26 @@ std::optional<ConflictReport> find_conflict(const bt::Node& unit,
                                             const std::vector<ActionEffects>& effects,
                                             const LiteralIndex& literals);
 
+/// The goal-level step of `IncreasePriority`: when `subtree` lies in the subtree of a goal G
+/// (a child of the root Sequence) and one of the `effects` makes false a goal to the left of G,
+/// G moves, whole, just left of the leftmost such goal (never past the first
+/// `protected_root_children`). Returns whether it moved (recorded in `moves` as a `Left` step
+/// of G).
+///
+/// A conflict between goals is one of order: G needs what undoes the other goal (moving aside
+/// an object another goal put in the way). Reaching G first keeps G's steps together under G;
+/// hoisting only the precondition that conflicts (a `reachable(arm, bay_2#1)` or
+/// `path_clear(bay_2#1)`) would make a passing state of G a requirement of the whole run, and
+/// the robot would drive between that place and the other goal's for ever
+/// (ConflictOrder.*, tests/planner/goal_order_test.cpp).
+bool move_goal_ahead(bt::Tree& tree, bt::Node& subtree, const std::vector<ActionEffects>& effects,
+                     const LiteralIndex& literals, std::size_t protected_root_children,
+                     std::vector<PriorityMove>& moves);
+
 /// PA-BT's `IncreasePriority`, repeated until no conflict remains.
 ///
-/// The subtree that moves (the *unit*) starts as the new subtree. While a conflict with a
-/// condition C remains:
+/// First, between goals, `move_goal_ahead`. Then the subtree that moves (the *unit*) starts as
+/// the new subtree. While a conflict with a condition C remains:
 /// - if the unit is not first in its Sequence it moves one place left (the steps within one
 ///   Sequence are taken as one jump: just left of the leftmost conflicting sibling when the
 ///   levels above are free of conflicts, else to the front);

@@ -91,9 +91,10 @@ TEST_F(CubeAndSphere, ConflictFreeDomainNeedsNoMoves) {
 
 // The rearrangement case (50 cubes, seed 3): cube `a`, already in the bin, blocks the way to
 // the bin, so the way to place `b` is cleared by picking `a` (which undoes `in(a, bin)`, a goal
-// to the left) and setting it aside within the bin. The hoisted `near(bin)` is needed only for
-// `in(b, bin)`: once that holds, going to `c` must not conflict with it. Bare at the root, it
-// made the MoveTo(c) subtree climb ahead of it, and the robot drove between `c` and the bin.
+// to the left) and setting it aside within the bin. That is a conflict between goals: `in(b,
+// bin)` moves ahead of `in(a, bin)` whole (move_goal_ahead), and once it holds, going to `c`
+// conflicts with nothing. (Before guards, `near(bin)` was hoisted bare to the root, the MoveTo(c)
+// subtree climbed ahead of it, and the robot drove between `c` and the bin.)
 std::vector<testing::GroundAction> binned_blocker_actions() {
   return {
       {"MoveTo(bin)", "MoveTo", {L("path_clear(bin)")}, {L("near(bin)")}, {L("near(*)")}},
@@ -125,7 +126,7 @@ std::vector<testing::GroundAction> binned_blocker_actions() {
   };
 }
 
-TEST(Conflict, AHoistedPreconditionIsNeededOnlyUntilTheGoalItServesHolds) {
+TEST(Conflict, AGoalWhoseWayAnEarlierGoalBlocksGoesFirstAndLaterGoalsDoNotConflict) {
   testing::StripsWorld world;
   world.facts = {L("in(a, bin)")};
   const Domain domain = testing::make_strips_domain(world, binned_blocker_actions());
@@ -140,14 +141,12 @@ TEST(Conflict, AHoistedPreconditionIsNeededOnlyUntilTheGoalItServesHolds) {
                                         "Pick(c)", "MoveTo(bin2)", "Place(c, bin2)"));
   // One conflict (Pick(a) undoes in(a, bin)); going to c conflicts with nothing.
   EXPECT_EQ(planner.stats().conflicts, 1u);
-  // The hoisted subtree sits at the root, ahead of in(a, bin), inside its guard.
+  // The goals' order changed, and nothing stands at the root but the goals.
   const auto& root = *tree.root();
-  ASSERT_GE(root.children().size(), 4u);
-  const bt::Node& guard = *root.children()[0];
-  EXPECT_EQ(guard.name(), "unless in(b, bin)");
-  EXPECT_EQ(planner.literals().served_by(guard)->to_string(), "in(b, bin)");
-  EXPECT_EQ(planner.literals().achieved_by(guard)->to_string(), "near(bin)");
+  ASSERT_EQ(root.children().size(), 3u);
+  EXPECT_EQ(root.children()[0]->name(), "in(b, bin)");
   EXPECT_EQ(root.children()[1]->name(), "in(a, bin)");
+  EXPECT_EQ(root.children()[2]->name(), "in(c, bin2)");
 }
 
 TEST(Conflict, FindsADeletedConditionToTheLeftAtAnyLevel) {
