@@ -647,12 +647,35 @@ BaseGoals ManipulationContext::sample_base_poses(std::size_t arm, std::string_vi
     every_family = false;
     samples = planner::sample_base_poses(*point, free, reach, rng_, options);
   }
+  if (samples.values.empty() && ignore_movable_objects(place, ignore)) {
+    // Only poses where other objects stand reach the place (a bay behind one already filled,
+    // in a dead end as narrow as the base): take one of those. The route ends there, so the
+    // objects on it are blockers of its `path_clear`, moved aside like any other, instead of
+    // the place being unreachable.
+    samples = planner::sample_base_poses(*point, free, reach, rng_, options);
+  }
   stats_.planning_cpu_seconds += sw.cpu_seconds();
   BaseGoals out;
   out.every_grasp_family = every_family && !samples.values.empty();
   for (const auto& s : samples.values)
     out.poses.push_back(s.base);
   return out;
+}
+
+bool ManipulationContext::ignore_movable_objects(std::string_view place,
+                                                 world::IgnoreSet& ignore) const {
+  const world::IgnoreSet own = place_bodies(place);
+  bool any = false;
+  for (const std::string& name : sim_.object_names()) {
+    if (own.ignores_name(name)) continue;  // the base must not stand on what it reaches for
+    bool held = false;
+    for (const auto& arm : sim_.robot().arms())
+      held = held || sim_.held_object(arm.name) == name;
+    if (held) continue;  // it moves with the robot: it must clear the world where it stands
+    ignore.add(name);
+    any = true;
+  }
+  return any;
 }
 
 // ---- validity -----------------------------------------------------------------------------

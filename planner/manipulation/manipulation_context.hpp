@@ -156,6 +156,11 @@ class ManipulationContext {
   /// place): reaching the place may touch them, so routes to it and sweeps of them ignore them.
   world::IgnoreSet place_bodies(std::string_view place) const;
 
+  /// Adds to `ignore` every object that may be moved out of a base pose for reaching
+  /// `place`: all but the place's own bodies and the objects the robot holds. False when
+  /// there is none.
+  bool ignore_movable_objects(std::string_view place, world::IgnoreSet& ignore) const;
+
   // ---- routes -----------------------------------------------------------------------------
 
   void set_route(std::string_view place, Route route);
@@ -230,6 +235,8 @@ class ManipulationContext {
   /// Base poses around `place` from which `arm` reaches it, nearest to the robot first: for
   /// an object, poses from which every grasp family reaches if any are found, else poses from
   /// which one does.
+  /// When no free pose is found, poses where only other objects stand are taken (not the
+  /// place's own object, not a held one): the route ends there, and `path_clear` names them.
   BaseGoals sample_base_poses(std::size_t arm, std::string_view place, std::size_t count);
   /// Binds a fresh base goal and route for reaching `place` with `arm` (the HBF binding of
   /// `MoveTo`); false, with `why_not`, when no base pose or no route exists.
