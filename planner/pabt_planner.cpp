@@ -508,6 +508,14 @@ std::size_t PabtPlanner::resolve_cycle(const std::vector<std::string>& actions) 
     report.condition_node = condition->id();
     report.depth = ppa_depth(*condition);
     report.refreshed = true;
+    // The alternatives whose actions the cycle repeats do not fail: they succeed without making
+    // the condition true (the first blocker moved aside, the second still in the way), so the
+    // fallback would never pass them to reach the new ones. They are retired.
+    for (std::size_t k = 1; k < ppa.child_count(); ++k) {
+      const auto kids = ppa.child(k).children();
+      auto* action = kids.empty() ? nullptr : dynamic_cast<bt::Action*>(kids.back());
+      if (action != nullptr && wanted.count(without_samples(action->name())) != 0) action->retire();
+    }
     add_alternatives(ppa, std::move(fresh), report, sw);
     ++stats_.expansions;
     changes += report.alternatives.size();

@@ -94,7 +94,9 @@ class PabtPlanner {
   /// protected: what undoes it moves ahead of it). When nothing moves, a condition of those
   /// subtrees that fails now gets the achievers the world offers now as further alternatives
   /// (once per literal within `max_retries_per_action`, counted as an expansion: a second
-  /// blocker on the route, seen only when the first is lifted). Returns the changes made
+  /// blocker on the route, seen only when the first is lifted); the subtree's alternatives whose
+  /// actions the cycle repeats are then retired, since they succeed without achieving it and a
+  /// fallback would never pass them. Returns the changes made
   /// (priority moves, alternatives added): none means the planner has nothing left to change.
   std::size_t resolve_cycle(const std::vector<std::string>& actions);
 

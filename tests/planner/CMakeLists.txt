@@ -3,6 +3,7 @@
 pabt_add_unit_tests(pabt_core_tests LAYER core
   SOURCES
     conflict_test.cpp
+    cycle_response_test.cpp
     goal_order_test.cpp
     dead_precondition_resample_test.cpp
     stale_subtree_refresh_test.cpp
