@@ -1,3 +1,6 @@
+# A hard scene kept out of the CTest suite until pabt reaches it within its time: run it with
+#   build/executive/pabt batch bench/hard_scenes/four_bays.yaml --seeds 1..10 --executive both -q -o four.jsonl
+#   build/executive/pabt summarize four.jsonl
 name: four_bays
 description: >
   Written for issue 19 (goals whose order forces conflicts, 4 goals): four cubes into the
