@@ -30,15 +30,14 @@ goals:
 limits: {max_sim_time: 250}
 
 # Before the progress monitor the robot alternated Pick/MoveAside of blocker_a and then two
-# MoveTo preempting each other every tick until the time limit (250 s, 6661 halts). Now the
-# monitor sees the cycle within about 20 s; the planner's answer (re-check the conflicts of the
-# cycle's subtrees; else give the failing route the achievers the world offers now) runs once
-# or twice, the robot falls into another cycle, and the run ends as a livelock naming it. The
-# goal is not reached yet (the baseline reaches it in 28-46 s, seeds 1-5): what is expected
-# here is a named end, not a success.
+# MoveTo preempting each other every tick until the time limit (250 s, 6661 halts). The monitor
+# sees the cycle; the planner's answer gives the failing route the achievers the world offers
+# now (MoveAside of blocker_b) and retires the MoveAside of blocker_a that the cycle repeated
+# (it succeeds without clearing the way, so the fallback never passed it): the goal is reached
+# (51 s, seed 3; seeds 2, 4, 5 too; seed 1 ends unachievable naming the route to the goal).
 expect:
-  outcome: livelock
-  max_sim_time: 40
-  failure_class: livelock
+  outcome: goal_reached
+  max_sim_time: 120
   facts:
     - started: "MoveAside(arm, blocker_a, *)"
+    - started: "MoveAside(arm, blocker_b, *)"
