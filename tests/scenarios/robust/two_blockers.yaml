@@ -32,12 +32,13 @@ limits: {max_sim_time: 250}
 # Before the progress monitor the robot alternated Pick/MoveAside of blocker_a and then two
 # MoveTo preempting each other every tick until the time limit (250 s, 6661 halts). The monitor
 # sees the cycle; the planner's answer gives the failing route the achievers the world offers
-# now (MoveAside of blocker_b) and retires the MoveAside of blocker_a that the cycle repeated
-# (it succeeds without clearing the way, so the fallback never passed it): the goal is reached
-# (51 s, seed 3; seeds 2, 4, 5 too; seed 1 ends unachievable naming the route to the goal).
+# now and retires the MoveAside of blocker_a that the cycle repeated (it succeeds without
+# clearing the way, so the fallback never passed it); the robot then clears the way by picking
+# blocker_b and putting it down, and the goal is reached (51 s, seed 3; seeds 2, 4, 5 too;
+# seed 1 ends unachievable naming the route to the goal).
 expect:
   outcome: goal_reached
   max_sim_time: 120
   facts:
     - started: "MoveAside(arm, blocker_a, *)"
-    - started: "MoveAside(arm, blocker_b, *)"
+    - completed: "Place(arm, cube, goal_zone#*)"
