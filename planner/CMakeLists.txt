@@ -31,6 +31,7 @@ add_library(pabt_manipulation
   manipulation/manipulation_context.cpp
   manipulation/manipulation_domain.cpp
   manipulation/places.cpp
+  manipulation/route_clearance.cpp
   manipulation/world_action.cpp
 )
 target_include_directories(pabt_manipulation PUBLIC $<BUILD_INTERFACE:${PABT_SOURCE_ROOT}>)

@@ -114,20 +114,25 @@ bool increase_priority(bt::Tree& tree, bt::Node& subtree, const std::vector<Acti
     if (!conflict) return true;
     bt::ControlNode* parent = unit->parent();
     const std::size_t first_allowed = parent == tree.root() ? protected_root_children : 0;
-    if (is_sequence(parent) && parent->index_of(*unit) > first_allowed) {
-      // Moving one place left at a time until no conflict remains stops just left of the
-      // leftmost conflicting sibling if nothing above conflicts, else at the front: jump there.
-      const auto here = leftmost_conflict_in(*parent, *unit, effects, literals);
-      const bool above = parent->parent() != nullptr && find_conflict(*parent, effects, literals);
-      std::size_t target = first_allowed;
-      if (here && !above) {
-        target = std::max(first_allowed, parent->index_of(*tree.find(here->blocked_by)));
+    // Within its Sequence the unit moves just left of the leftmost sibling it conflicts with
+    // (the steps of one place left at a time, taken as one jump), and past nothing else: a
+    // precondition that no effect undoes keeps its place ahead of the unit. The first
+    // precondition of an alternative can be what makes it apply at all (`blocks(object,
+    // place)` of a MoveAside): moved behind the unit, the unit would run for an alternative
+    // that no longer applies.
+    if (is_sequence(parent)) {
+      if (const auto here = leftmost_conflict_in(*parent, *unit, effects, literals)) {
+        const std::size_t target =
+            std::max(first_allowed, parent->index_of(*tree.find(here->blocked_by)));
+        if (parent->index_of(*unit) > target) {
+          tree.move_before(*unit, parent->child(target));
+          record(PriorityMove::Kind::Left);
+          continue;
+        }
       }
-      tree.move_before(*unit, parent->child(target));
-      record(PriorityMove::Kind::Left);
-      continue;
     }
-    // First in its sequence: find Q, the enclosing subtree that sits in a Sequence.
+    // No conflict left in its own Sequence: the conflict is above, and the unit climbs. Find Q,
+    // the enclosing subtree that sits in a Sequence.
     bt::Node* carrier = parent;
     while (carrier != nullptr && !is_sequence(carrier->parent()))
       carrier = carrier->parent();

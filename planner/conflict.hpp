@@ -59,10 +59,12 @@ std::optional<ConflictReport> find_conflict(const bt::Node& unit,
 ///
 /// The subtree that moves (the *unit*) starts as the new subtree. While a conflict with a
 /// condition C remains:
-/// - if the unit is not first in its Sequence it moves one place left (the steps within one
-///   Sequence are taken as one jump: just left of the leftmost conflicting sibling when the
-///   levels above are free of conflicts, else to the front);
-/// - if it is first, it leaves its parent's level. Let Q be the enclosing subtree that sits in
+/// - if a sibling to its left in its Sequence conflicts, it moves left, just ahead of the
+///   leftmost one (the steps of one place left at a time, taken as one jump), and past no
+///   other sibling: a precondition that nothing undoes keeps its place ahead of it (the
+///   `blocks(object, place)` that makes a MoveAside apply at all stays first);
+/// - when none does, the conflict is above, and it leaves its parent's level. Let Q be the
+/// enclosing subtree that sits in
 ///   a Sequence (for a precondition of a PPA alternative: that PPA). If C is a sibling of Q,
 ///   the unit moves out to Q's level, just left of Q; otherwise Q, carrying the unit, becomes
 ///   the unit and climbs in its place.

@@ -7,6 +7,7 @@
 
 #include "planner/manipulation/arm_steps.hpp"
 #include "planner/manipulation/base_actions.hpp"
+#include "planner/manipulation/route_clearance.hpp"
 #include "planner/sampling/placement_sampler.hpp"
 #include "world/names.hpp"
 
@@ -157,10 +158,15 @@ std::optional<Eigen::Vector3d> PutDownAction::free_spot(const world::Pose2& base
   const world::CollisionScene& scene = ctx_.sim().collision_scene();
   world::IgnoreSet ignore{object_};
   ignore.add(world::BodyCategory::Robot);
+  // Far enough from every route that no pose the robot resumes one from sweeps the object
+  // (route_clearance.hpp): a blocker carried aside must not be in the way again.
+  const double clearance = std::max(
+      ctx_.params().put_down_clearance,
+      route_clearance(footprint_radius(ctx_.sim().robot(), ctx_.travel_configuration()),
+                      ctx_.sim().object_spec(object_).shape, ctx_.params().route_reuse_distance));
   const PlacementValidity ok = [&](const world::Shape& shape, const Eigen::Isometry3d& pose) {
     const Eigen::Vector2d at = pose.translation().head<2>();
-    return (at - base.position()).norm() >= 0.4 &&
-           ctx_.distance_to_routes(at) >= ctx_.params().put_down_clearance &&
+    return (at - base.position()).norm() >= 0.4 && ctx_.distance_to_routes(at) >= clearance &&
            scene.shape_free(shape, pose, ignore) &&
            ctx_.plan_release(arm_, pose.translation(), base).has_value();
   };

@@ -9,6 +9,7 @@
 #include "planner/sampling/base_pose_sampler.hpp"
 #include "planner/sampling/grasp_sampler.hpp"
 #include "planner/stopwatch.hpp"
+#include "world/base_path_follower.hpp"
 #include "world/names.hpp"
 
 namespace pabt::planner::manipulation {
@@ -301,22 +302,83 @@ double ManipulationContext::distance_to_routes(const Eigen::Vector2d& point) con
   return best;
 }
 
-std::optional<world::PathBlocker> ManipulationContext::route_blocker(std::string_view place) {
+std::optional<ManipulationContext::RouteSweep> ManipulationContext::route_sweep(
+    std::string_view place) const {
   const Route* r = route(place);
-  if (r == nullptr) return world::PathBlocker{};
-  std::vector<world::Pose2> path = remaining_route(*r);
-  if (path.empty()) path = r->path;  // off the route: judge the route as planned
-  if (path.size() < 2) return std::nullopt;
-  world::IgnoreSet ignore = place_bodies(place);
-  ignore.add(world::BodyCategory::Furniture);  // the route was planned around it
-  for (const auto& arm : sim_.robot().arms()) {
-    if (auto held = sim_.held_object(arm.name)) ignore.add(*held);
+  if (r == nullptr) return std::nullopt;
+  RouteSweep sweep;
+  std::vector<world::Pose2> from_here = remaining_route(*r);
+  if (from_here.empty()) {
+    sweep.paths.push_back(r->path);  // off the route: judge the route as planned
+  } else {
+    // The leg from here is what the drive takes; the rest of the route as planned, from the
+    // point of it nearest to the base, is swept too. The leg alone swings with the base's
+    // pose: an object beside the way is "clear" from one pose within reach of the route and
+    // "in the way" from the next, and the robot shuttles between clearing the way and using
+    // it. Both must be clear.
+    sweep.paths.push_back(std::move(from_here));
+    const world::Pose2 here = sim_.base_pose();
+    std::size_t best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < r->path.size(); ++i) {
+      const double d = world::distance_to_segment(here, r->path[i], r->path[i + 1]);
+      if (d < best_d) {
+        best_d = d;
+        best = i;
+      }
+    }
+    const world::Pose2& a = r->path[best];
+    const world::Pose2& b = r->path[best + 1];
+    const Eigen::Vector2d ab = b.position() - a.position();
+    const double len2 = ab.squaredNorm();
+    const double f =
+        len2 < 1e-12 ? 0.0 : std::clamp((here.position() - a.position()).dot(ab) / len2, 0.0, 1.0);
+    std::vector<world::Pose2> planned{world::interpolate(a, b, f)};
+    planned.insert(planned.end(), r->path.begin() + static_cast<std::ptrdiff_t>(best) + 1,
+                   r->path.end());
+    sweep.paths.push_back(std::move(planned));
   }
+  sweep.ignore = place_bodies(place);
+  sweep.ignore.add(world::BodyCategory::Furniture);  // the route was planned around it
+  for (const auto& arm : sim_.robot().arms()) {
+    if (auto held = sim_.held_object(arm.name)) sweep.ignore.add(*held);
+  }
+  return sweep;
+}
+
+std::optional<world::PathBlocker> ManipulationContext::route_blocker(std::string_view place) {
+  const auto sweep = route_sweep(place);
+  if (!sweep) return world::PathBlocker{};
   // With the arms as they will be on the drive (tucked), not as they are now: an arm still out
   // from a put-down sweeps wider than the robot that drives, and "blocks" the route with a
   // cube it would pass.
-  return sim_.collision_scene().first_base_path_blocker(path, travel_configuration(), ignore,
-                                                        params_.path_check_resolution);
+  const world::ArmJoints q = travel_configuration();
+  for (const std::vector<world::Pose2>& path : sweep->paths) {
+    if (path.size() < 2) continue;
+    if (auto b = sim_.collision_scene().first_base_path_blocker(path, q, sweep->ignore,
+                                                                params_.path_check_resolution))
+      return b;
+  }
+  return std::nullopt;
+}
+
+std::vector<world::PathBlocker> ManipulationContext::route_blockers(std::string_view place,
+                                                                    std::size_t limit) {
+  std::vector<world::PathBlocker> out;
+  auto sweep = route_sweep(place);
+  if (!sweep) return out;
+  const world::ArmJoints q = travel_configuration();
+  for (const std::vector<world::Pose2>& path : sweep->paths) {
+    if (path.size() < 2) continue;
+    while (out.size() < limit) {
+      auto b = sim_.collision_scene().first_base_path_blocker(path, q, sweep->ignore,
+                                                              params_.path_check_resolution);
+      if (!b) break;
+      sweep->ignore.add(b->body);
+      out.push_back(std::move(*b));
+    }
+  }
+  return out;
 }
 
 // ---- reaching -----------------------------------------------------------------------------

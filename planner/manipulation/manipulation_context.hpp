@@ -166,8 +166,15 @@ class ManipulationContext {
   std::optional<Route> plan_route(const world::Pose2& goal, const world::IgnoreSet& ignore);
   /// The first movable body (object or mover) that the rest of the route to `place` runs
   /// into, ignoring what the robot holds and the place's own object; nullopt when clear. A
-  /// place without a route is not clear: "blocked" by an empty name.
+  /// place without a route is not clear: "blocked" by an empty name. Near the route, the rest
+  /// is both the leg from the base's pose onto it and the route as planned from the point
+  /// nearest the base, so that the answer does not swing with small moves of the base.
   std::optional<world::PathBlocker> route_blocker(std::string_view place);
+  /// Every movable body on the rest of the route to `place`, in the order the drive meets
+  /// them, at most `limit` of them, left out as `route_blocker` leaves them out; empty when
+  /// the way is clear or no route is bound. Clearing the route needs each of them moved, not
+  /// only the first: the planner gets one way to clear it per blocker.
+  std::vector<world::PathBlocker> route_blockers(std::string_view place, std::size_t limit);
   /// What is left of a route from the base's current pose: the current pose, then the
   /// waypoints after the route point nearest to it. Empty when the base is farther than
   /// `route_reuse_distance` from the route.
@@ -261,6 +268,14 @@ class ManipulationContext {
   std::uint32_t next_query_seed();
 
  private:
+  /// What `path_clear` sweeps for `place`: the leg from the base to the rest of its route and
+  /// that rest as planned (the whole route when the base is off it), and the bodies left out
+  /// (furniture, the place's own, what is held); nullopt when no route is bound.
+  struct RouteSweep {
+    std::vector<std::vector<world::Pose2>> paths;
+    world::IgnoreSet ignore;
+  };
+  std::optional<RouteSweep> route_sweep(std::string_view place) const;
   /// `q` with arm `arm` turned on its first joint, by the smallest multiple of 0.1 rad within
   /// its limits, until the robot no longer touches itself; nullopt when no turn clears it.
   std::optional<world::ArmJoints> turned_clear_of_the_robot(std::size_t arm,

@@ -22,6 +22,20 @@ std::function<std::unique_ptr<bt::Action>()> make(Args... args) {
 
 // ---- predicates ---------------------------------------------------------------------------
 
+// Objects on one route that MoveAside offers a way for each (a doorway holds a few at most).
+constexpr std::size_t kMaxBlockersPerRoute = 8;
+
+// `blocks(object, place)`: the object stands on the rest of the route to the place, or the
+// robot holds it (it is on its way aside: a held object blocks nothing, but the MoveAside
+// carrying it must not stop halfway).
+bool blocks_route(ManipulationContext& ctx, const std::string& object, const std::string& place) {
+  if (ctx.sim().holding_arm(object)) return true;
+  for (const world::PathBlocker& b : ctx.route_blockers(place, kMaxBlockersPerRoute)) {
+    if (b.body == object) return true;
+  }
+  return false;
+}
+
 void add_predicates(Domain& d, ManipulationContext& ctx) {
   world::Simulation& sim = ctx.sim();
   for (const PredicateInfo& info : manipulation_vocabulary()) {
@@ -66,6 +80,10 @@ void add_predicates(Domain& d, ManipulationContext& ctx) {
     } else if (n == "path_clear") {
       def.bind = [&ctx](const Literal& l) {
         return [&ctx, place = l.args[0]] { return !ctx.route_blocker(place).has_value(); };
+      };
+    } else if (n == "blocks") {
+      def.bind = [&ctx](const Literal& l) {
+        return [&ctx, obj = l.args[0], place = l.args[1]] { return blocks_route(ctx, obj, place); };
       };
     } else if (n == "battery_ok") {
       // With hysteresis: once the level has dropped below the low threshold, the battery is
@@ -252,32 +270,38 @@ std::optional<world::PathBlocker> blocker_of(ManipulationContext& ctx, const std
   return b;
 }
 
+// One way per object on the route, in the order the drive meets them: clearing the first
+// does not clear the way when a second stands behind or beside it, and a way bound to an
+// object that no longer blocks (`blocks` fails, it was moved) gives over to the next one
+// instead of carrying that object about again.
 ActionTemplate move_aside(ManipulationContext& ctx) {
   return {"MoveAside",
           {"path_clear"},
           [&ctx](const Literal& goal, std::string& why_not) -> std::vector<ActionInstance> {
             const std::string& place = goal.args[0];
-            const auto b = blocker_of(ctx, place, why_not);
-            if (!b) return {};
-            if (b->category != world::BodyCategory::Object) {
-              why_not = "'" + b->body + "' cannot be carried";
-              return {};
-            }
+            if (!blocker_of(ctx, place, why_not)) return {};
             std::vector<ActionInstance> out;
-            for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
-              const std::string& arm = ctx.sim().robot().arm(a).name;
-              out.push_back({"MoveAside(" + arm + ", " + b->body + ", " + place + ")",
-                             "MoveAside",
-                             {lit("arm_ok", {arm}), lit("holding", {arm, b->body})},
-                             {lit("path_clear", {place}), lit("hand_empty", {arm})},
-                             {lit("holding", {arm, b->body})},
-                             4.0 + 0.1 * static_cast<double>(a),
-                             make<PutDownAction>(std::ref(ctx), a, b->body),
-                             {arm, b->body, place}});
+            std::size_t k = 0;
+            for (const world::PathBlocker& b : ctx.route_blockers(place, kMaxBlockersPerRoute)) {
+              if (b.category != world::BodyCategory::Object) continue;
+              for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
+                const std::string& arm = ctx.sim().robot().arm(a).name;
+                out.push_back({"MoveAside(" + arm + ", " + b.body + ", " + place + ")",
+                               "MoveAside",
+                               {lit("blocks", {b.body, place}), lit("arm_ok", {arm}),
+                                lit("holding", {arm, b.body})},
+                               {lit("path_clear", {place}), lit("hand_empty", {arm})},
+                               {lit("holding", {arm, b.body})},
+                               4.0 + 0.1 * static_cast<double>(a) + 0.01 * static_cast<double>(k),
+                               make<PutDownAction>(std::ref(ctx), a, b.body),
+                               {arm, b.body, place}});
+              }
+              ++k;
             }
+            if (out.empty()) why_not = "nothing on the route to '" + place + "' can be carried";
             return out;
           },
-          "Carry the object that blocks the way to a spot clear of the routes.",
+          "Carry an object that blocks the way to a spot clear of the routes.",
           {{"arm", "arm"}, {"object", "object"}, {"place", "place"}},
           lit("path_clear", {"place"})};
 }
@@ -410,6 +434,9 @@ std::vector<PredicateInfo> manipulation_vocabulary() {
       {"reachable", {"arm", "place"}, "the arm reaches the place from where the base is"},
       {"robot_at", {"place"}, "the base is at the place (a bound pose, the charger, a region)"},
       {"path_clear", {"place"}, "nothing movable stands on the rest of the route to the place"},
+      {"blocks",
+       {"object", "place"},
+       "the object stands on the rest of the route to the place (or the robot holds it)"},
       {"battery_ok", {}, "the battery is above the low threshold (after a drop below it: full)"},
       {"arm_ok", {"arm"}, "the arm is not broken"},
       {"absent", {"object"}, "the object is not in the world"},
