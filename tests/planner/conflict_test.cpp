@@ -150,6 +150,29 @@ TEST(Conflict, AHoistedPreconditionIsNeededOnlyUntilTheGoalItServesHolds) {
   EXPECT_EQ(root.children()[1]->name(), "in(a, bin)");
 }
 
+// A subtree that conflicts only with a condition above its Sequence climbs from where it is:
+// it passes no sibling it does not conflict with. Here the sphere's MoveAside applies only
+// while the sphere blocks the way (`blocks(sphere)`, its first precondition); the
+// `holding(sphere)` subtree carries the put-down of the cube up to the goal's level, and must
+// not take the place of `blocks(sphere)` on its way: it would then pick the sphere for a way
+// that no longer applies (tests/scenarios/robust/two_blockers.yaml).
+TEST_F(CubeAndSphere, AClimbingSubtreePassesNoSiblingItDoesNotConflictWith) {
+  std::vector<testing::GroundAction> actions = testing::cube_and_sphere_actions();
+  for (testing::GroundAction& a : actions) {
+    if (a.name == "MoveAside(sphere)") a.pre.insert(a.pre.begin(), L("blocks(sphere)"));
+  }
+  world.facts = {L("holding(cube)"), L("blocks(sphere)")};
+  domain = testing::make_strips_domain(world, actions);
+  PabtPlanner planner(tree, domain);
+  planner.initialize({L("in_region(cube, goal)")});
+  const auto outcome = testing::run_until_done(tree, planner);
+  ASSERT_TRUE(outcome.success) << (outcome.unachievable ? outcome.unachievable->reason : "timeout");
+  EXPECT_EQ(planner.stats().conflicts, 1u);
+  EXPECT_LT(tick_position(tree, "blocks(sphere)"), tick_position(tree, "holding(sphere)"))
+      << "the guard of the alternative stays its first precondition";
+  EXPECT_LT(tick_position(tree, "path_clear(goal)"), tick_position(tree, "holding(cube)"));
+}
+
 TEST(Conflict, FindsADeletedConditionToTheLeftAtAnyLevel) {
   testing::StripsWorld world;
   const Domain domain = testing::make_strips_domain(

@@ -15,6 +15,7 @@
 #include "planner/manipulation/arm_actions.hpp"
 #include "planner/manipulation/base_actions.hpp"
 #include "planner/manipulation/manipulation_domain.hpp"
+#include "planner/manipulation/route_clearance.hpp"
 #include "planner/manipulation/world_action.hpp"
 #include "world/simulation.hpp"
 
@@ -94,7 +95,7 @@ TEST_F(DomainFixture, PredicatesReadTheWorld) {
   EXPECT_FALSE(holds("absent(cube)"));
   EXPECT_FALSE(holds("robot_at(charger)"));
   EXPECT_FALSE(holds("path_clear(zone)")) << "no route to the zone has been bound";
-  EXPECT_EQ(manipulation_vocabulary().size(), 9u);
+  EXPECT_EQ(manipulation_vocabulary().size(), 10u);
   EXPECT_THROW(domain.bind(parse_literal("holding(arm)")), std::invalid_argument);
 }
 
@@ -386,6 +387,76 @@ TEST_F(DomainFixture, ABallRolledOntoTheRouteBlocksItAndCanBePushedOrCarriedAsid
   ASSERT_TRUE(start.has_value());
   EXPECT_NEAR((start->head<2>() - Eigen::Vector2d(1.2, 0.0)).norm(), 0.57, 0.05)
       << "the push starts beside the ball, across the route";
+}
+
+// Two objects on one route: clearing the first does not clear the way. path_clear gets one
+// MoveAside per object on the route, in the order the drive meets them, each guarded by
+// `blocks(object, place)`, so that the way bound to an object that was moved gives over to
+// the next instead of carrying the same object about again (tests/scenarios/robust/
+// two_blockers.yaml).
+TEST(MoveAside, EveryObjectOnTheRouteGetsAWayGuardedByBlocks) {
+  world::SceneSpec spec = scene();
+  world::EventSpec puck_on_route;
+  puck_on_route.name = "puck_on_route";
+  puck_on_route.kind = world::EventSpec::Kind::TeleportObject;
+  puck_on_route.at_time = 0.5;
+  puck_on_route.target = "puck";
+  puck_on_route.position = {0.8, 0.0, 0.025};
+  world::EventSpec puck_away = puck_on_route;
+  puck_away.name = "puck_away";
+  puck_away.at_time = 1.5;
+  puck_away.position = {-2.0, -2.0, 0.025};
+  spec.events.push_back(puck_on_route);
+  spec.events.push_back(puck_away);
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  const Domain domain = make_manipulation_domain(ctx);
+  const auto holds = [&](const char* text) { return domain.bind(parse_literal(text))(); };
+  std::string why;
+  ASSERT_FALSE(domain.achievers(parse_literal("in_region(cube, zone)"), why).empty()) << why;
+  ASSERT_FALSE(domain.achievers(parse_literal("reachable(arm, zone#1)"), why).empty()) << why;
+  sim.advance(1.0);  // the puck is put and the ball rolled onto the way
+  ASSERT_FALSE(holds("path_clear(zone#1)"));
+
+  const auto blockers = ctx.route_blockers("zone#1", 8);
+  ASSERT_EQ(blockers.size(), 2u);
+  EXPECT_EQ(blockers[0].body, "puck") << "the drive meets the puck first";
+  EXPECT_EQ(blockers[1].body, "ball");
+  const auto clear = domain.achievers(parse_literal("path_clear(zone#1)"), why);
+  std::vector<std::string> names;
+  for (const ActionInstance& i : clear)
+    names.push_back(i.name);
+  EXPECT_THAT(names, ::testing::ElementsAre("MoveAside(arm, puck, zone#1)",
+                                            "MoveAside(arm, ball, zone#1)"));
+  ASSERT_FALSE(clear.empty());
+  EXPECT_EQ(clear[0].preconditions.front().to_string(), "blocks(puck, zone#1)");
+  EXPECT_TRUE(holds("blocks(puck, zone#1)"));
+  EXPECT_TRUE(holds("blocks(ball, zone#1)"));
+  EXPECT_FALSE(holds("blocks(cube, zone#1)")) << "the cube lies beside the way";
+
+  sim.advance(1.0);  // someone takes the puck away
+  EXPECT_FALSE(holds("blocks(puck, zone#1)")) << "its way no longer applies";
+  EXPECT_TRUE(holds("blocks(ball, zone#1)"));
+  EXPECT_FALSE(holds("path_clear(zone#1)"));
+}
+
+// A spot for an object carried aside keeps the robot's footprint, the object's reach and the
+// distance from which a route is resumed from the route's centre line: from every pose the
+// robot resumes the route from, the drive sweeps past it.
+TEST(RouteClearance, CoversTheFootprintTheObjectAndTheResumeDistance) {
+  world::Simulation sim{scene()};
+  ManipulationContext ctx{sim, DomainParams{}};
+  const double footprint = footprint_radius(sim.robot(), ctx.travel_configuration());
+  // The base is a 0.5 m square: half its diagonal, 0.354 m, at least; the tucked arm stays
+  // over it.
+  EXPECT_GE(footprint, 0.353);
+  EXPECT_LT(footprint, 0.6);
+  const world::Shape cube = world::Shape::box(0.06, 0.06, 0.06);
+  EXPECT_NEAR(object_reach(cube), 0.052, 1e-3);
+  EXPECT_NEAR(route_clearance(footprint, cube, 0.25), footprint + 0.052 + 0.25, 1e-3);
+  EXPECT_GT(route_clearance(footprint, cube, DomainParams{}.route_reuse_distance),
+            DomainParams{}.put_down_clearance)
+      << "the old fixed clearance left spots that the drive sweeps from a pose near the route";
 }
 
 // Waiting clears a route only of a mover. When an object stands on it, WaitUntilClear fails at

@@ -29,16 +29,13 @@ goals:
 
 limits: {max_sim_time: 250}
 
-# Before the progress monitor the robot alternated Pick/MoveAside of blocker_a and then two
-# MoveTo preempting each other every tick until the time limit (250 s, 6661 halts). Now the
-# monitor sees the cycle within about 20 s; the planner's answer (re-check the conflicts of the
-# cycle's subtrees; else give the failing route the achievers the world offers now) runs once
-# or twice, the robot falls into another cycle, and the run ends as a livelock naming it. The
-# goal is not reached yet (the baseline reaches it in 28-46 s, seeds 1-5): what is expected
-# here is a named end, not a success.
+# Each blocker gets its own way to clear the route (MoveAside guarded by blocks(object,
+# place)); the first carried aside, its way no longer applies and the second's takes over.
+# Before that, MoveAside stayed bound to blocker_a: the robot carried it about until the
+# progress monitor ended the run as a livelock.
 expect:
-  outcome: livelock
-  max_sim_time: 40
-  failure_class: livelock
+  outcome: goal_reached
+  max_sim_time: 90
   facts:
     - started: "MoveAside(arm, blocker_a, *)"
+    - started: "Pick(arm, blocker_b)"
