@@ -26,6 +26,7 @@ struct PredicateInfo {
 /// | `reachable(arm, place)` | the arm, not broken, reaches the place from where the base is |
 /// | `robot_at(place)` | the base is at a bound base pose, on the charger, or in a region |
 /// | `path_clear(place)` | no object or mover stands on what is left of the route to the place |
+/// | `blocks(object, place)` | the object stands on what is left of that route, or is held |
 /// | `battery_ok` | the battery is above the low threshold; once it dropped below, until full |
 /// | `arm_ok(arm)` | the arm is not broken |
 /// | `absent(object)` | the object is not in the world (removed by someone else) |
@@ -46,7 +47,7 @@ std::vector<std::string> manipulation_action_names();
 /// | `Pick(arm, object)` | `holding(arm, object)` | `arm_ok`, `hand_empty(arm)`, `reachable(arm, object)` |
 /// | `Place(arm, object, region#n)` | `in_region(object, region)` | `arm_ok`, `holding(arm, object)`, `reachable(arm, region#n)` |
 /// | `PutDown(arm, object)` | `hand_empty(arm)` | `holding(arm, object)` |
-/// | `MoveAside(arm, object, place)` | `path_clear(place)` | `arm_ok`, `holding(arm, object)` |
+/// | `MoveAside(arm, object, place)` | `path_clear(place)` (one per object on the route) | `blocks(object, place)`, `arm_ok`, `holding(arm, object)` |
 /// | `PushAside(object, place)` | `path_clear(place)` | `robot_at(push(object))` |
 /// | `WaitUntilClear(place)` | `path_clear(place)` (a mover crosses) | — |
 /// | `GoTo(place)` | `robot_at(place)` | — |
