@@ -34,6 +34,7 @@ add_library(pabt_manipulation
   manipulation/mover_checks.cpp
   manipulation/places.cpp
   manipulation/wait_ledger.cpp
+  manipulation/route_clearance.cpp
   manipulation/world_action.cpp
 )
 target_include_directories(pabt_manipulation PUBLIC $<BUILD_INTERFACE:${PABT_SOURCE_ROOT}>)

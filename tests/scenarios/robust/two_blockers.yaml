@@ -29,16 +29,13 @@ goals:
 
 limits: {max_sim_time: 250}
 
-# Before the progress monitor the robot alternated Pick/MoveAside of blocker_a and then two
-# MoveTo preempting each other every tick until the time limit (250 s, 6661 halts). The monitor
-# sees the cycle; the planner's answer gives the failing route the achievers the world offers
-# now and retires the MoveAside of blocker_a that the cycle repeated (it succeeds without
-# clearing the way, so the fallback never passed it); the robot then clears the way by picking
-# blocker_b and putting it down, and the goal is reached (51 s, seed 3; seeds 2, 4, 5 too;
-# seed 1 ends unachievable naming the route to the goal).
+# Each blocker gets its own way to clear the route (MoveAside guarded by blocks(object,
+# place)); the first carried aside, its way no longer applies and the second's takes over.
+# Before that, MoveAside stayed bound to blocker_a: the robot carried it about until the
+# progress monitor ended the run as a livelock.
 expect:
   outcome: goal_reached
-  max_sim_time: 120
+  max_sim_time: 90
   facts:
     - started: "MoveAside(arm, blocker_a, *)"
-    - completed: "Place(arm, cube, goal_zone#*)"
+    - started: "Pick(arm, blocker_b)"
