@@ -308,36 +308,37 @@ std::optional<world::PathBlocker> blocker_of(ManipulationContext& ctx, const std
 // object that no longer blocks (`blocks` fails, it was moved) gives over to the next one
 // instead of carrying that object about again.
 ActionTemplate move_aside(ManipulationContext& ctx) {
-  return {"MoveAside",
-          {"path_clear"},
-          [&ctx](const Literal& goal, std::string& why_not) -> std::vector<ActionInstance> {
-            const std::string& place = goal.args[0];
-            if (!blocker_of(ctx, place, why_not)) return {};
-            std::vector<ActionInstance> out;
-            std::size_t k = 0;
-            for (const world::PathBlocker& b : ctx.route_blockers(place, kMaxBlockersPerRoute)) {
-              if (b.category != world::BodyCategory::Object) continue;
-              for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
-                const std::string& arm = ctx.sim().robot().arm(a).name;
-                const Literal cleared = lit("path_clear", {place});
-                out.push_back({"MoveAside(" + arm + ", " + b.body + ", " + place + ")",
-                               "MoveAside",
-                               {lit("blocks", {b.body, place}), lit("arm_ok", {arm}),
-                                lit("holding", {arm, b.body})},
-                               released(ctx, b.body, {cleared, lit("hand_empty", {arm})}),
-                               {lit("holding", {arm, b.body})},
-                               4.0 + 0.1 * static_cast<double>(a) + 0.01 * static_cast<double>(k),
-                               make<PutDownAction>(std::ref(ctx), a, b.body, away_from_emptied(ctx)),
-                               {arm, b.body, place}});
-              }
-              ++k;
-            }
-            if (out.empty()) why_not = "nothing on the route to '" + place + "' can be carried";
-            return out;
-          },
-          "Carry an object that blocks the way to a spot clear of the routes.",
-          {{"arm", "arm"}, {"object", "object"}, {"place", "place"}},
-          lit("path_clear", {"place"})};
+  return {
+      "MoveAside",
+      {"path_clear"},
+      [&ctx](const Literal& goal, std::string& why_not) -> std::vector<ActionInstance> {
+        const std::string& place = goal.args[0];
+        if (!blocker_of(ctx, place, why_not)) return {};
+        std::vector<ActionInstance> out;
+        std::size_t k = 0;
+        for (const world::PathBlocker& b : ctx.route_blockers(place, kMaxBlockersPerRoute)) {
+          if (b.category != world::BodyCategory::Object) continue;
+          for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
+            const std::string& arm = ctx.sim().robot().arm(a).name;
+            const Literal cleared = lit("path_clear", {place});
+            out.push_back({"MoveAside(" + arm + ", " + b.body + ", " + place + ")",
+                           "MoveAside",
+                           {lit("blocks", {b.body, place}), lit("arm_ok", {arm}),
+                            lit("holding", {arm, b.body})},
+                           released(ctx, b.body, {cleared, lit("hand_empty", {arm})}),
+                           {lit("holding", {arm, b.body})},
+                           4.0 + 0.1 * static_cast<double>(a) + 0.01 * static_cast<double>(k),
+                           make<PutDownAction>(std::ref(ctx), a, b.body, away_from_emptied(ctx)),
+                           {arm, b.body, place}});
+          }
+          ++k;
+        }
+        if (out.empty()) why_not = "nothing on the route to '" + place + "' can be carried";
+        return out;
+      },
+      "Carry an object that blocks the way to a spot clear of the routes.",
+      {{"arm", "arm"}, {"object", "object"}, {"place", "place"}},
+      lit("path_clear", {"place"})};
 }
 
 ActionTemplate push_aside(ManipulationContext& ctx) {
