@@ -17,6 +17,7 @@ add_library(pabt_scenario
   scenario.cpp
   scenario_error.cpp
   scenario_loader.cpp
+  reach_check.cpp
   scene_check.cpp
   scene_readers.cpp
   tree_file.cpp

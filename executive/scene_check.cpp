@@ -1,5 +1,6 @@
 #include "executive/scene_check.hpp"
 
+#include "executive/reach_check.hpp"
 #include "executive/scenario_loader.hpp"
 #include "world/scene_geometry_check.hpp"
 #include "world/scene_validation.hpp"
@@ -45,7 +46,8 @@ void check_scene(const Scenario& s, const world::RobotModel& robot) {
   } catch (const world::WorldError& e) {
     throw ScenarioError(place_of(s, e.what()), e.what());
   }
-  const auto problem = world::find_geometry_problem(s.world, robot);
+  auto problem = world::find_geometry_problem(s.world, robot);
+  if (!problem) problem = find_reach_problem(s);
   if (!problem) return;
   const SourceMark* at =
       find_mark(problem->subject == "robot.start" ? s.robot_marks : s.marks, problem->subject);

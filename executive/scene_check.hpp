@@ -4,7 +4,8 @@
 // reported at the place in the file: the world's own checks (world::validate_scene: an
 // arm_start of the wrong length, ...) and its geometry (world::find_geometry_problem: the
 // robot starting in furniture, an object inside furniture or floating, a region out of
-// reach).
+// reach by height) and the reach of what the goals name from a collision-free base pose
+// (find_reach_problem, executive/reach_check.hpp).
 
 #include "executive/scenario.hpp"
 #include "world/robot_model.hpp"

@@ -27,6 +27,7 @@ pabt_install_headers(planner EXCLUDE manipulation motion sampling)
 add_library(pabt_manipulation
   manipulation/arm_actions.cpp
   manipulation/arm_steps.cpp
+  manipulation/back_off.cpp
   manipulation/base_actions.cpp
   manipulation/manipulation_context.cpp
   manipulation/manipulation_domain.cpp

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "planner/manipulation/arm_steps.hpp"
+#include "planner/manipulation/back_off.hpp"
 
 namespace pabt::planner::manipulation {
 
@@ -39,6 +40,7 @@ void append_tuck(std::vector<WorldAction::Step>& steps, ManipulationContext& ctx
                         [&](std::size_t a) { return !at_travel(ctx, a); });
   for (std::size_t a : arms) {
     steps.push_back(arm_steps::lift_clear(ctx, a));
+    steps.push_back(back_off_for_tuck(ctx, a));
     steps.push_back(arm_steps::tuck(ctx, a));
   }
 }

@@ -14,7 +14,9 @@ namespace pabt::planner::manipulation {
 WorldAction::StepResult drive(ManipulationContext& ctx, std::vector<world::Pose2> path);
 
 /// Appends the steps that bring every working arm to its travel configuration (lifting it
-/// clear of what it touches first), as the base's routes are planned with the arms tucked.
+/// clear of what it touches first, and backing the base off when the tucked arm would touch
+/// something where it stands: `back_off_for_tuck`), as the base's routes are planned with the
+/// arms tucked.
 /// Shared by the base actions and PutDown's short drive.
 void append_tuck(std::vector<WorldAction::Step>& steps, ManipulationContext& ctx);
 

@@ -22,6 +22,12 @@ struct DomainParams {
   /// Metres around the box of a route's start and goal that its search may use before it
   /// searches the whole floor: room for a detour around what stands between them.
   double route_window_margin = 2.0;
+  /// A route found at the planner's resolution is swept again every this many metres (the
+  /// base controller moves 2 mm per step at the defaults); when it grazes something between two
+  /// of the planner's checks, it is planned again keeping `route_clearance` metres from
+  /// everything away from its ends (planner/motion/base_clearance.hpp).
+  double route_sweep_resolution = 0.005;
+  double route_clearance = 0.03;
   /// States an OMPL query may check in its search for a path: what a query that finds none
   /// costs (a sampling planner cannot prove there is none, so it searches until its budget
   /// runs out). A bound of work, so that such a query, and the run after it, repeats on any

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planner/motion/arm_planner.hpp"
+#include "planner/motion/base_clearance.hpp"
 #include "planner/motion/base_planner.hpp"
 #include "planner/motion/ik_solver.hpp"
 #include "planner/sampling/base_pose_sampler.hpp"
@@ -242,7 +243,28 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
     // around it.
     options.resolution = 0.5 * params_.path_check_resolution;
     ++stats_.base_plans;
-    const BasePlan plan = plan_base_path(start, goal, attempt.area, valid, options);
+    BasePlan plan = plan_base_path(start, goal, attempt.area, valid, options);
+    if (plan.success && grazes_furniture(plan.path, q, at_ends)) {
+      // Checked at its resolution the route passed, but swept as the base will drive it, it
+      // grazes an edge between two checks, and the drive would stop against it. Plan again
+      // keeping `route_clearance` from everything, except near the ends, where the base may
+      // stand close to what it reaches over; keep the first route when that finds none.
+      const BaseValidity clear = with_clearance(valid, params_.route_clearance, kEndContactRadius);
+      const BaseValidity kept = [&](const world::Pose2& p) {
+        const bool near_end = std::hypot(p.x - start.x, p.y - start.y) < kEndContactRadius ||
+                              std::hypot(p.x - goal.x, p.y - goal.y) < kEndContactRadius;
+        return near_end ? valid(p) : clear(p);
+      };
+      options.seed = next_query_seed();
+      ++stats_.base_plans;
+      BasePlan wide = plan_base_path(start, goal, attempt.area, kept, options);
+      if (wide.success) {
+        plan = std::move(wide);
+      } else {
+        ++stats_.failed_plans;
+        if (wide.out_of_time) ++stats_.timed_out_plans;
+      }
+    }
     if (plan.success) {
       route = Route{goal, plan.path};
       break;
@@ -252,6 +274,21 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
   }
   stats_.planning_cpu_seconds += sw.cpu_seconds();
   return route;
+}
+
+bool ManipulationContext::grazes_furniture(std::span<const world::Pose2> path,
+                                           const world::ArmJoints& q,
+                                           world::IgnoreSet ignore) const {
+  if (path.empty()) return false;
+  const world::CollisionScene& scene = sim_.collision_scene();
+  // What the robot touches where it starts does not stop the drive (the base controller lets
+  // it move away from a body it touches).
+  for (int guard = 0; guard < 4; ++guard) {
+    const auto touching = scene.robot_config_collision(path.front(), q, ignore);
+    if (!touching) break;
+    ignore.add(*touching);
+  }
+  return scene.first_base_path_blocker(path, q, ignore, params_.route_sweep_resolution).has_value();
 }
 
 std::vector<world::Pose2> ManipulationContext::remaining_route(const Route& route) const {

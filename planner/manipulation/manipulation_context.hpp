@@ -269,6 +269,11 @@ class ManipulationContext {
   /// since.
   bool bound_for_every_grasp_family(std::size_t arm, std::string_view place,
                                     const Eigen::Vector3d& point) const;
+  /// Whether the robot at joints `q`, swept along `path` at `DomainParams::route_sweep_resolution`
+  /// (the base controller's own spacing, finer than a route is planned at), runs into anything
+  /// apart from `ignore` and what it touches at the path's start.
+  bool grazes_furniture(std::span<const world::Pose2> path, const world::ArmJoints& q,
+                        world::IgnoreSet ignore) const;
   /// Counts one configuration checked against the world as planning work, inside a
   /// `PlanningScope` only: conditions ticked and actions checking as they run are not planning.
   void count_collision_check() {

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+
+#include "planner/manipulation/world_action.hpp"
+
+namespace pabt::planner::manipulation {
+
+/// Where the base can drive, straight and without turning, so that `arm` can tuck there: the
+/// nearest of short moves (`kBackOffStep` to `kBackOffReach` metres; straight back first, then
+/// back at an angle, then sideways) to a pose inside the floor at which the arm's travel
+/// configuration (with what it holds) touches nothing, along which the robot as it is now (arms
+/// out, held objects with them) runs into nothing it does not touch already, checked at the
+/// base controller's own spacing. Nothing when the arm can tuck where the base stands, or when
+/// no such move exists.
+///
+/// Why: an object lifted off near a table's edge hangs below the tucked gripper, in front of
+/// the base; where the robot stood to grasp it, the tucked arm puts it back into the table, so
+/// the tuck (and every drive, planned with the arms tucked) fails there however often it is
+/// tried. Stepping back first is what a person does.
+std::optional<world::Pose2> back_off_pose(ManipulationContext& ctx, std::size_t arm);
+
+inline constexpr double kBackOffStep = 0.05;   ///< metres between the moves tried
+inline constexpr double kBackOffReach = 0.40;  ///< metres, the longest move tried
+
+/// The step that makes that move before `arm` tucks (done at once when none is needed or
+/// none exists: the tuck then says what it touches).
+WorldAction::Step back_off_for_tuck(ManipulationContext& ctx, std::size_t arm);
+
+}  // namespace pabt::planner::manipulation
