@@ -24,6 +24,7 @@ pabt_add_unit_tests(pabt_planner_tests LAYER planner
 pabt_add_unit_tests(pabt_motion_tests LAYER planner
   SOURCES
     arm_planner_test.cpp
+    base_clearance_test.cpp
     base_planner_test.cpp
     base_pose_sampler_test.cpp
     grasp_sampler_test.cpp

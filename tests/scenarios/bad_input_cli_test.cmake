@@ -71,9 +71,9 @@ expect_run(2 ARGS validate ${DATA}/object_below_floor.yaml
 expect_run(2 ARGS validate ${DATA}/region_out_of_reach.yaml
            ERR_MATCH "region_out_of_reach.yaml:12:12: region 'shelf_top' starts at z = 1.9 m, out of every arm's reach")
 expect_run(2 ARGS validate ${DATA}/object_out_of_reach.yaml
-           ERR_MATCH "object_out_of_reach.yaml:12:12: object 'wrench' is out of reach: no collision-free base pose")
+           ERR_MATCH "object_out_of_reach.yaml:13:12: object 'wrench' is out of reach: no collision-free base pose")
 expect_run(2 ARGS validate ${DATA}/region_behind_bench.yaml
-           ERR_MATCH "region_behind_bench.yaml:13:12: region 'bench_back' is out of reach: no collision-free base pose")
+           ERR_MATCH "region_behind_bench.yaml:14:12: region 'bench_back' is out of reach: no collision-free base pose")
 expect_run(2 ARGS validate ${DATA}/fault_unknown_template.yaml
            ERR_MATCH "fault_unknown_template.yaml:11:[0-9]+: action: unknown action 'Grasp'.*the actions are MoveTo, Pick")
 expect_run(2 ARGS validate ${DATA}/urdf_nan_size.yaml
