@@ -317,7 +317,10 @@ std::optional<world::PathBlocker> ManipulationContext::furniture_in_the_way(
   ignore.add(world::BodyCategory::Mover);
   const world::ArmJoints q = travel_configuration();
   const world::CollisionScene& scene = sim_.collision_scene();
-  const double resolution = 0.5 * params_.path_check_resolution;  // as routes are planned
+  // As the base will drive it (and as plan_route sweeps what it found): a join back onto the
+  // route, or the rest of one, checked at the planner's spacing could graze a corner between
+  // two checks, and the drive would stop against it.
+  const double resolution = params_.route_sweep_resolution;
   // A few bodies at most touch the base where it stands (a wall it was pushed against).
   for (int guard = 0; guard < 4; ++guard) {
     const auto touching = scene.first_base_path_blocker(path.first(1), q, ignore, resolution);

@@ -178,6 +178,7 @@ class ManipulationContext {
   /// where it stands now (the drive starts by leaving it); nullopt when there is none. A route
   /// was planned around furniture from where the robot stood then, and with what it held
   /// then: the stretch of `remaining_route` that joins the base's pose now to it was not.
+  /// Swept at `DomainParams::route_sweep_resolution`, the base controller's own spacing.
   std::optional<world::PathBlocker> furniture_in_the_way(std::span<const world::Pose2> path,
                                                          world::IgnoreSet ignore) const;
   /// Planar distance from `point` to the nearest segment of any bound route (infinity when

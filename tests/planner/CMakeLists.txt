@@ -16,6 +16,7 @@ pabt_add_unit_tests(pabt_core_tests LAYER core
 # The built-in manipulation domain, bound to the world.
 pabt_add_unit_tests(pabt_planner_tests LAYER planner
   SOURCES
+    back_off_test.cpp
     make_room_test.cpp
     manipulation_domain_test.cpp
   LIBS pabt::manipulation)
