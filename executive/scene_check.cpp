@@ -40,14 +40,14 @@ SourceMark place_of(const Scenario& s, const std::string& message) {
 
 }  // namespace
 
-void check_scene(const Scenario& s, const world::RobotModel& robot) {
+void check_scene(const Scenario& s, const world::RobotModel& robot, SceneChecks checks) {
   try {
     world::validate_scene(s.world, robot);
   } catch (const world::WorldError& e) {
     throw ScenarioError(place_of(s, e.what()), e.what());
   }
   auto problem = world::find_geometry_problem(s.world, robot);
-  if (!problem) problem = find_reach_problem(s);
+  if (!problem && checks == SceneChecks::WithReach) problem = find_reach_problem(s);
   if (!problem) return;
   const SourceMark* at =
       find_mark(problem->subject == "robot.start" ? s.robot_marks : s.marks, problem->subject);

@@ -17,7 +17,8 @@
 
 namespace pabt::cli {
 
-executive::Scenario load(const std::filesystem::path& file, std::optional<std::uint64_t> seed) {
+executive::Scenario load(const std::filesystem::path& file, std::optional<std::uint64_t> seed,
+                         executive::SceneChecks checks) {
   executive::LoadOptions options;
   options.seed = seed;
   for (const auto& p : planner::manipulation::manipulation_vocabulary()) {
@@ -34,7 +35,7 @@ executive::Scenario load(const std::filesystem::path& file, std::optional<std::u
     return names;
   };
   executive::Scenario s = executive::load_scenario(file, options);
-  if (robot) executive::check_scene(s, *robot);
+  if (robot) executive::check_scene(s, *robot, checks);
   return s;
 }
 

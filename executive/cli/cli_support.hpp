@@ -14,6 +14,7 @@
 
 #include "executive/run_report.hpp"
 #include "executive/scenario.hpp"
+#include "executive/scene_check.hpp"
 
 namespace pabt::cli {
 
@@ -23,8 +24,10 @@ inline constexpr int kExitNotReached = 1;  ///< the goal was not reached / a tes
 inline constexpr int kExitBadInput = 2;    ///< a file could not be read or is invalid
 
 /// Loads a scenario for the CLI: goals checked against the manipulation domain's predicates,
-/// arm names against the robot's URDF. Throws executive::ScenarioError.
-executive::Scenario load(const std::filesystem::path& file, std::optional<std::uint64_t> seed);
+/// arm names against the robot's URDF, the scene by executive::check_scene (`checks`: the
+/// reach check for `pabt validate` only). Throws executive::ScenarioError.
+executive::Scenario load(const std::filesystem::path& file, std::optional<std::uint64_t> seed,
+                         executive::SceneChecks checks = executive::SceneChecks::Cheap);
 
 /// Every `.yaml` file under the given files and folders (folders recursively), sorted.
 std::vector<std::filesystem::path> scenario_files(const std::vector<std::string>& paths);

@@ -20,7 +20,7 @@ void add_validate_command(CLI::App& app, int& exit_code) {
       int worst = kExitOk;
       for (const auto& file : found) {
         const int rc = guarded([&] {
-          load(file, std::nullopt);
+          load(file, std::nullopt, executive::SceneChecks::WithReach);
           std::cout << file.string() << ": ok\n";
           return kExitOk;
         });

@@ -74,6 +74,10 @@ expect_run(2 ARGS validate ${DATA}/object_out_of_reach.yaml
            ERR_MATCH "object_out_of_reach.yaml:13:12: object 'wrench' is out of reach: no collision-free base pose")
 expect_run(2 ARGS validate ${DATA}/region_behind_bench.yaml
            ERR_MATCH "region_behind_bench.yaml:14:12: region 'bench_back' is out of reach: no collision-free base pose")
+# The reach check is validate's only (it costs a tenth of a run): run loads the file and its
+# first MoveTo names the same problem.
+expect_run(1 ARGS run ${DATA}/object_out_of_reach.yaml
+           OUT_MATCH "unachievable: reachable\\(arm, wrench\\) \\(MoveTo: no free base pose")
 expect_run(2 ARGS validate ${DATA}/fault_unknown_template.yaml
            ERR_MATCH "fault_unknown_template.yaml:11:[0-9]+: action: unknown action 'Grasp'.*the actions are MoveTo, Pick")
 expect_run(2 ARGS validate ${DATA}/urdf_nan_size.yaml
