@@ -17,7 +17,8 @@
 
 namespace pabt::cli {
 
-executive::Scenario load(const std::filesystem::path& file, std::optional<std::uint64_t> seed) {
+executive::Scenario load(const std::filesystem::path& file, std::optional<std::uint64_t> seed,
+                         executive::SceneChecks checks) {
   executive::LoadOptions options = executive::manipulation_binding().load_options(seed);
   std::optional<world::RobotModel> robot;  // read once, for the arm names and the scene check
   options.arm_names = [&robot](const std::filesystem::path& urdf,
@@ -29,7 +30,7 @@ executive::Scenario load(const std::filesystem::path& file, std::optional<std::u
     return names;
   };
   executive::Scenario s = executive::load_scenario(file, options);
-  if (robot) executive::check_scene(s, *robot);
+  if (robot) executive::check_scene(s, *robot, checks);
   return s;
 }
 

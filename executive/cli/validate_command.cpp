@@ -49,7 +49,8 @@ void add_validate_command(CLI::App& app, int& exit_code) {
       int worst = kExitOk;
       for (const auto& file : found) {
         const int rc = guarded([&] {
-          const executive::Scenario scenario = load(file, std::nullopt);
+          const executive::Scenario scenario =
+              load(file, std::nullopt, executive::SceneChecks::WithReach);
           if (args->render_dir.empty()) {
             std::cout << file.string() << ": ok\n";
             return kExitOk;

@@ -20,6 +20,7 @@ pabt_add_unit_tests(pabt_core_tests LAYER core
 # The built-in manipulation domain, bound to the world.
 pabt_add_unit_tests(pabt_planner_tests LAYER planner
   SOURCES
+    back_off_test.cpp
     make_room_test.cpp
     manipulation_domain_test.cpp
     objects_between_hands_test.cpp
@@ -31,6 +32,7 @@ pabt_add_unit_tests(pabt_planner_tests LAYER planner
 pabt_add_unit_tests(pabt_motion_tests LAYER planner
   SOURCES
     arm_planner_test.cpp
+    base_clearance_test.cpp
     base_planner_test.cpp
     base_pose_sampler_test.cpp
     grasp_sampler_test.cpp
