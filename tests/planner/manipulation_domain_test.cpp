@@ -96,7 +96,7 @@ TEST_F(DomainFixture, PredicatesReadTheWorld) {
   EXPECT_TRUE(holds("not_held(cube)"));
   EXPECT_FALSE(holds("robot_at(charger)"));
   EXPECT_FALSE(holds("path_clear(zone)")) << "no route to the zone has been bound";
-  EXPECT_EQ(manipulation_vocabulary().size(), 10u);
+  EXPECT_EQ(manipulation_vocabulary().size(), 12u);  // ... room_for, blocks, not_held
   EXPECT_THROW(domain.bind(parse_literal("holding(arm)")), std::invalid_argument);
 }
 
