@@ -35,5 +35,6 @@ echo "| scene | seed | executive | outcome (expected) | sim time (s) | named con
 echo "| --- | ---: | --- | --- | ---: | --- |"
 jq -s -r '
   map(select(.success | not)) | sort_by(.scenario, .executive, .seed)[]
-  | "| \(.scenario) | \(.seed) | \(.executive) | \(.outcome) (\(.expected_outcome)) | \(.sim_time // "-") | \(.unachievable_condition // .error // "-") |"
+  # Simulated time to 0.1 s, as the runs report it (a float sum prints 28.599999999999998).
+  | "| \(.scenario) | \(.seed) | \(.executive) | \(.outcome) (\(.expected_outcome)) | \(if .sim_time == null then "-" else (.sim_time * 10 | round / 10) end) | \(.unachievable_condition // .error // "-") |"
 ' "$@"
