@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "bt/tree.hpp"
+#include "domain_achievers.hpp"
 #include "planner/manipulation/arm_actions.hpp"
 #include "planner/manipulation/make_room.hpp"
 #include "planner/manipulation/manipulation_domain.hpp"
@@ -52,10 +53,7 @@ struct OccupiedSpot : ::testing::Test {
   Domain domain = make_manipulation_domain(ctx);
   bool holds(const char* text) { return domain.bind(parse_literal(text))(); }
   std::vector<ActionInstance> achievers(const char* text, std::string* why = nullptr) {
-    std::string w;
-    auto out = domain.achievers(parse_literal(text), w);
-    if (why != nullptr) *why = w;
-    return out;
+    return testing::achievers_of(domain, text, why);
   }
 };
 

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "domain_achievers.hpp"
 #include "planner/manipulation/manipulation_domain.hpp"
 #include "planner/sequence_planner.hpp"
 #include "world/simulation.hpp"
@@ -49,10 +50,7 @@ struct DualArm : ::testing::Test {
   ManipulationContext ctx{sim, DomainParams{}};
   Domain domain = make_manipulation_domain(ctx);
   std::vector<ActionInstance> achievers(const char* text, std::string* why = nullptr) {
-    std::string w;
-    auto out = domain.achievers(parse_literal(text), w);
-    if (why != nullptr) *why = w;
-    return out;
+    return testing::achievers_of(domain, text, why);
   }
 };
 

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "bt/tree.hpp"
+#include "domain_achievers.hpp"
 #include "planner/manipulation/base_actions.hpp"
 #include "planner/manipulation/manipulation_domain.hpp"
 #include "planner/manipulation/mover_checks.hpp"
@@ -71,10 +72,7 @@ struct CartOverTheZone : ::testing::Test {
   ManipulationContext ctx{sim, params};
   Domain domain = make_manipulation_domain(ctx);
   std::vector<ActionInstance> achievers(const char* text, std::string* why = nullptr) {
-    std::string w;
-    auto out = domain.achievers(parse_literal(text), w);
-    if (why != nullptr) *why = w;
-    return out;
+    return testing::achievers_of(domain, text, why);
   }
   // Binds the placement zone#1 before the cart comes, and lets the cart park.
   void cart_parks() {
