@@ -65,6 +65,8 @@ std::vector<WorldAction::Step> MoveToAction::script() {
       std::string why;  // the target moved: bind a goal near where it is now
       if (!ctx_.bind_route(arm_, place_, &why)) return StepResult::fail(why);
       route = ctx_.route(place_);
+    } else if (route != nullptr && ctx_.rebind_route_over_release(arm_, place_)) {
+      route = ctx_.route(place_);
     }
     if (route == nullptr) return StepResult::fail("no route to '" + place_ + "' was bound");
     std::vector<world::Pose2> rest = ctx_.remaining_route(*route);

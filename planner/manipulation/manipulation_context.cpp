@@ -728,7 +728,29 @@ bool ManipulationContext::bind_route(std::size_t arm, const std::string& place,
   }
   route->target = *point;
   if (goals.every_grasp_family) route->every_grasp_family_arm = arm;
+  if (route_passes_release(*route, arm, *point)) route->release_rebinds_left = kReleaseRebinds;
   set_route(place, std::move(*route));
+  return true;
+}
+
+bool ManipulationContext::rebind_route_over_release(std::size_t arm, const std::string& place) {
+  const Route* bound = route(place);
+  const auto point = place_point(place);
+  if (bound == nullptr || !point || bound->release_rebinds_left <= 0 ||
+      !route_passes_release(*bound, arm, *point)) {
+    return false;
+  }
+  Route kept = *bound;
+  --kept.release_rebinds_left;
+  if (!bind_route(arm, place)) {
+    set_route(place, std::move(kept));
+    return false;
+  }
+  const Route* fresh = route(place);
+  if (route_passes_release(*fresh, arm, *point)) {
+    set_route(place, std::move(kept));  // no better: keep the route the conditions have seen
+    return false;
+  }
   return true;
 }
 

@@ -40,6 +40,10 @@ struct Route {
   /// at its end for it would cost a new base pose and route.
   std::optional<std::size_t> every_grasp_family_arm{};
   static constexpr double kAtGoal = 0.02;  ///< metres
+  /// The route passes over the release point it was bound for (`bind_route` found no pose
+  /// whose route keeps clear of it, in the world as it was then): how many more times the
+  /// drive may bind afresh before it starts, when what stood in the way may have moved.
+  int release_rebinds_left = 0;
 };
 
 /// Base poses from which an arm reaches a place, nearest to the robot first.
@@ -232,6 +236,13 @@ class ManipulationContext {
   /// drawn for one.
   bool bind_route(std::size_t arm, const std::string& place, std::string* why_not = nullptr);
   static constexpr int kReleaseRouteRetries = 3;
+  /// How often a route bound over its release point is bound again when its drive starts
+  /// (`MoveTo`): the poses on the near side were taken when it was bound (an object placed
+  /// there since, which the tree then moved away), and the robot would shut itself in.
+  static constexpr int kReleaseRebinds = 2;
+  /// Binds `place` afresh when its route passes over its release point and rebinds are left;
+  /// keeps the route when the new one is no better. True when the route changed.
+  bool rebind_route_over_release(std::size_t arm, const std::string& place);
   /// Whether the drive along `route` passes over `point`, where `arm` is to release what it
   /// holds: the base's footprint, with the held object's reach, sweeps the point on the way,
   /// nearer than the route's goal is to it. False when `arm` holds nothing.
