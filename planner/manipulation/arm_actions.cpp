@@ -1,6 +1,7 @@
 #include "planner/manipulation/arm_actions.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -193,9 +194,15 @@ std::optional<Eigen::Vector3d> PutDownAction::free_spot(const world::Pose2& base
 
 std::optional<Route> PutDownAction::detour_to_a_free_spot() {
   // Base poses on rings around the robot, nearest first, each free (arms tucked), with a free
-  // spot from there and a route to it. Few tries: each costs a placement search.
+  // spot from there and a route to it. Few tries: each costs a placement search. The farther
+  // rings are tried only when the near ones offer nothing (a corner of the floor whose near
+  // spots the bound routes all keep clear): a longer drive is better than giving up the
+  // object, which nothing else in the tree can put down.
   constexpr int kTries = 12;
-  constexpr double kMinStep = 0.5, kMaxStep = 1.5;  // metres
+  struct Ring {
+    double min_step, max_step;  // metres
+  };
+  constexpr std::array<Ring, 2> kRings{Ring{0.5, 1.5}, Ring{1.5, 4.0}};
   const world::Pose2 here = ctx_.sim().base_pose();
   world::IgnoreSet movers;
   movers.add(world::BodyCategory::Mover);
@@ -203,14 +210,16 @@ std::optional<Route> PutDownAction::detour_to_a_free_spot() {
   // travel configuration costs self-collision tests to find.
   const world::ArmJoints tucked = ctx_.travel_configuration();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int i = 0; i < kTries; ++i) {
-    const double step = kMinStep + (kMaxStep - kMinStep) * i / (kTries - 1);
-    const double bearing = 2.0 * M_PI * unit(ctx_.rng());
-    const world::Pose2 pose{here.x + step * std::cos(bearing), here.y + step * std::sin(bearing),
-                            here.theta};
-    if (!ctx_.robot_free(pose, tucked, movers)) continue;
-    if (!free_spot(pose)) continue;
-    if (auto route = ctx_.plan_route(pose, {})) return route;
+  for (const Ring& ring : kRings) {
+    for (int i = 0; i < kTries; ++i) {
+      const double step = ring.min_step + (ring.max_step - ring.min_step) * i / (kTries - 1);
+      const double bearing = 2.0 * M_PI * unit(ctx_.rng());
+      const world::Pose2 pose{here.x + step * std::cos(bearing), here.y + step * std::sin(bearing),
+                              here.theta};
+      if (!ctx_.robot_free(pose, tucked, movers)) continue;
+      if (!free_spot(pose)) continue;
+      if (auto route = ctx_.plan_route(pose, {})) return route;
+    }
   }
   return std::nullopt;
 }
@@ -222,7 +231,7 @@ std::vector<WorldAction::Step> PutDownAction::script() {
   steps.push_back([this, detour] {
     detour->reset();
     const std::string none =
-        "no free spot to put '" + object_ + "' down within reach, here or a short drive away";
+        "no free spot to put '" + object_ + "' down within reach, here or within a 4 m drive";
     if (ctx_.put_down_refuted_here(object_)) return StepResult::fail(none + " (searched before)");
     if (free_spot(ctx_.sim().base_pose())) return StepResult::done();
     *detour = detour_to_a_free_spot();

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 
 #include "planner/manipulation/world_action.hpp"
 
@@ -27,5 +28,19 @@ inline constexpr double kBackOffReach = 0.40;  ///< metres, the longest move tri
 /// The step that makes that move before `arm` tucks (done at once when none is needed or
 /// none exists: the tuck then says what it touches).
 WorldAction::Step back_off_for_tuck(ManipulationContext& ctx, std::size_t arm);
+
+/// Where the base can drive, straight and without turning, before it starts along `path`
+/// (from where it stands): when the first centimetres of `path`, stepped as the base
+/// controller steps them, run into a body the robot does not touch now, the nearest short
+/// move (2 to 10 cm, all round) along which the robot runs into nothing and from whose end
+/// the way onto `path` is free at that spacing. Nothing when the start is free or no such
+/// move exists.
+///
+/// Why: a drive stopped against a wall's end leaves the base within one controller step of
+/// it. The planner checks routes at its own spacing and finds the first leg free, but the
+/// controller's first step grazes the wall, and every route planned from there fails at once
+/// the same way. Moving off the contact first is what the controller cannot do by itself.
+std::optional<world::Pose2> unstick_pose(ManipulationContext& ctx,
+                                         std::span<const world::Pose2> path);
 
 }  // namespace pabt::planner::manipulation

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "planner/manipulation/arm_steps.hpp"
 #include "planner/manipulation/back_off.hpp"
@@ -55,33 +56,62 @@ bool MoveToAction::resample() {
   return ctx_.bind_route(arm_, place_);
 }
 
+std::optional<std::vector<world::Pose2>> MoveToAction::way_from_here(std::string& why) {
+  const Route* route = ctx_.route(place_);
+  const auto point = ctx_.place_point(place_);
+  if (route != nullptr && point && (*point - route->target).norm() > Route::kTargetMoved) {
+    // the target moved: bind a goal near where it is now
+    if (!ctx_.bind_route(arm_, place_, &why)) return std::nullopt;
+    route = ctx_.route(place_);
+  } else if (route != nullptr && ctx_.rebind_route_over_release(arm_, place_)) {
+    route = ctx_.route(place_);
+  }
+  if (route == nullptr) {
+    why = "no route to '" + place_ + "' was bound";
+    return std::nullopt;
+  }
+  std::vector<world::Pose2> rest = ctx_.remaining_route(*route);
+  // Re-plan to the same goal when the robot wandered off the route, and when the way back
+  // onto it runs into furniture: from a pose beside a doorway, turned away from it, the
+  // straight join to the next waypoint swept the doorway's wall (blocking_cube, seed 27
+  // with base poses drawn on the robot's side first), and the robot stood stuck against it.
+  const world::IgnoreSet place_bodies = ctx_.place_bodies(place_);
+  if (rest.empty() || ctx_.furniture_in_the_way(rest, place_bodies)) {
+    auto fresh = ctx_.plan_route(route->goal, place_bodies);
+    if (!fresh) {
+      why = "no route to '" + place_ + "' from here";
+      return std::nullopt;
+    }
+    rest = fresh->path;
+    ctx_.set_route(place_, std::move(*fresh));
+  }
+  return rest;
+}
+
 std::vector<WorldAction::Step> MoveToAction::script() {
   std::vector<Step> steps;
   append_tuck(steps, ctx_);
-  steps.push_back([this] {
-    const Route* route = ctx_.route(place_);
-    const auto point = ctx_.place_point(place_);
-    if (route != nullptr && point && (*point - route->target).norm() > Route::kTargetMoved) {
-      std::string why;  // the target moved: bind a goal near where it is now
-      if (!ctx_.bind_route(arm_, place_, &why)) return StepResult::fail(why);
-      route = ctx_.route(place_);
-    } else if (route != nullptr && ctx_.rebind_route_over_release(arm_, place_)) {
-      route = ctx_.route(place_);
+  // The way is found once per attempt; when the base must first move off a contact (a wall's
+  // end the last drive stopped against), it is found again from there.
+  auto way = std::make_shared<std::optional<std::vector<world::Pose2>>>();
+  steps.push_back([this, way] {
+    std::string why;
+    auto rest = way_from_here(why);
+    if (!rest) return StepResult::fail(why);
+    if (const auto away = unstick_pose(ctx_, *rest)) {
+      way->reset();
+      return drive(ctx_, {rest->front(), *away});
     }
-    if (route == nullptr) return StepResult::fail("no route to '" + place_ + "' was bound");
-    std::vector<world::Pose2> rest = ctx_.remaining_route(*route);
-    // Re-plan to the same goal when the robot wandered off the route, and when the way back
-    // onto it runs into furniture: from a pose beside a doorway, turned away from it, the
-    // straight join to the next waypoint swept the doorway's wall (blocking_cube, seed 27
-    // with base poses drawn on the robot's side first), and the robot stood stuck against it.
-    const world::IgnoreSet place_bodies = ctx_.place_bodies(place_);
-    if (rest.empty() || ctx_.furniture_in_the_way(rest, place_bodies)) {
-      auto fresh = ctx_.plan_route(route->goal, place_bodies);
-      if (!fresh) return StepResult::fail("no route to '" + place_ + "' from here");
-      rest = fresh->path;
-      ctx_.set_route(place_, std::move(*fresh));
+    *way = std::move(*rest);
+    return StepResult::done();
+  });
+  steps.push_back([this, way] {
+    if (!way->has_value()) {
+      std::string why;
+      *way = way_from_here(why);
+      if (!way->has_value()) return StepResult::fail(why);
     }
-    return drive(ctx_, std::move(rest));
+    return drive(ctx_, std::move(**way));
   });
   steps.push_back([this] {
     const std::string& arm = ctx_.sim().robot().arm(arm_).name;

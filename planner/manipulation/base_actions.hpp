@@ -37,6 +37,10 @@ class MoveToAction final : public WorldAction {
 
  private:
   std::vector<Step> script() override;
+  /// The rest of the bound route from where the base is (bound afresh when the target moved or
+  /// the route would shut the robot in, planned afresh when the base is off it); nullopt, with
+  /// `why`, when there is none.
+  std::optional<std::vector<world::Pose2>> way_from_here(std::string& why);
   std::size_t arm_;
   std::string place_;
 };

@@ -669,6 +669,35 @@ TEST(PutDown, DrivesAShortWayWhenNoFreeSpotIsWithinReach) {
   EXPECT_GE(ctx.distance_to_routes(cube.head<2>()), DomainParams{}.put_down_clearance - 0.05);
 }
 
+// Where the bound routes keep every spot within reach of the near ring (0.5-1.5 m) clear, the
+// search goes on to the farther ring (1.5-4 m) instead of giving the object up: nothing else in
+// the tree can put it down (conflicts seed 19, run seed 3: a blocker carried to a corner of the
+// floor between three routes, then "no free spot" until the run ended unachievable).
+TEST(PutDown, DrivesFartherWhenTheNearRingHasNoFreeSpot) {
+  const world::SceneSpec spec = holding_the_cube();
+  world::Simulation sim{spec};
+  ManipulationContext ctx{sim, DomainParams{}};
+  // Routes every 0.8 m over the square of half side 2.4 m: every spot within 2.4 m + the
+  // clearance of the robot is near one, and the arm reaches 0.85 m from a base 1.5 m away.
+  for (int k = -3; k <= 3; ++k) {
+    const double c = 0.8 * k;
+    ctx.set_route("x" + std::to_string(k), Route{{2.4, c, 0}, {{-2.4, c, 0}, {2.4, c, 0}}});
+    ctx.set_route("y" + std::to_string(k),
+                  Route{{c, 2.4, M_PI / 2}, {{c, -2.4, M_PI / 2}, {c, 2.4, M_PI / 2}}});
+  }
+  sim.step(24);
+  ASSERT_EQ(sim.held_object("arm"), "cube");
+  bt::Tree tree{[&sim] { return sim.time(); }};
+  auto& put_down = tree.adopt(std::make_unique<PutDownAction>(ctx, 0, "cube"), "PutDown");
+  tree.set_root(put_down);
+  const ActionRun run = tick_until_done(tree, sim, 90.0);
+  ASSERT_EQ(status_name(run.last), "SUCCESS") << put_down.failure_reason();
+  EXPECT_FALSE(sim.held_object("arm").has_value());
+  EXPECT_GT(world::planar_distance(sim.base_pose(), {0.0, 0.0, 0.0}), 1.5) << "the far ring";
+  const Eigen::Vector3d cube = sim.object_pose("cube").translation();
+  EXPECT_GE(ctx.distance_to_routes(cube.head<2>()), DomainParams{}.put_down_clearance - 0.05);
+}
+
 // A search for a spot to put down tries hundreds of spots, a short drive away too. Where two
 // searches from one pose found none, PutDown fails at once there: the tree retries it every
 // tick while it has attempts left, and the same search from the same spot (it draws new
