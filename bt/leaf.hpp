@@ -23,9 +23,15 @@ struct LeafPort {
 /// node ID: a predicate such as `holding`, an action template such as `Pick`) and the arguments
 /// it was made with. Exporters write a leaf as `<id port="value" ... name="..."/>`; a reader
 /// of such a file binds the leaf back by `id` and ports. The runtime never looks at it.
+///
+/// A negated condition (`not door_open(kitchen_door)`) has the model of its positive with
+/// `negated` set: BT.CPP has no negated leaf, so exporters write it as the leaf under an
+/// `Inverter` (`<Inverter name="not door_open(kitchen_door)"><door_open door="kitchen_door"
+/// .../></Inverter>`), and readers fold that pair back into one negated condition.
 struct LeafModel {
   std::string id;
   std::vector<LeafPort> ports;
+  bool negated = false;
   friend auto operator<=>(const LeafModel&, const LeafModel&) = default;
 };
 

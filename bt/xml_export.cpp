@@ -42,11 +42,16 @@ class XmlWriter {
       case NodeKind::Action: {
         const auto& leaf = static_cast<const Leaf&>(n);
         declare_leaf(leaf);
-        indent(depth);
-        out_ << '<' << leaf.type_id() << attribute("name", n.name());
+        // A negated condition: its predicate's leaf, named by its ID, under an Inverter named
+        // as the node is.
+        const bool negated = leaf.model().negated;
+        if (negated) open(depth, "Inverter", n.name(), "");
+        indent(depth + (negated ? 1 : 0));
+        out_ << '<' << leaf.type_id() << attribute("name", negated ? leaf.type_id() : n.name());
         for (const LeafPort& p : leaf.model().ports)
           out_ << attribute(p.name, p.value);
         out_ << "/>\n";
+        if (negated) close(depth, "Inverter");
         return;
       }
       case NodeKind::PpaFallback: {

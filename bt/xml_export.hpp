@@ -59,6 +59,7 @@ inline constexpr std::string_view kMaxTriesPort = "max_failures";
 /// | max-T-sec                 | `Timeout msec=T·1000`                                      |
 /// | Repeat(n)                 | `Repeat num_cycles=n` (−1 for ever)                        |
 /// | Condition / Action        | `<ID name=… port=…/>`                                      |
+/// | negated condition         | `<Inverter name=…><ID name="ID" port=…/></Inverter>`       |
 void write_btcpp_xml(const Tree& tree, std::ostream& out, const XmlOptions& options = {});
 std::string to_btcpp_xml(const Tree& tree, const XmlOptions& options = {});
 

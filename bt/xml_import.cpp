@@ -198,6 +198,13 @@ class Importer {
       allow_only(e, {});
       children_count(e, true);
       const std::string name = name_of(e, tag);
+      if (tag == "Inverter" && is_leaf(e.children.front())) {
+        Leaf& l = leaf(e.children.front(), &e);
+        if (l.model().negated) return l;  // the maker read the pair as a negated condition
+        auto& inverter = tree_.create<Inverter>(name);
+        inverter.add_child(l);
+        return inverter;
+      }
       if (tag == "Inverter") return with_children(tree_.create<Inverter>(name), e);
       if (tag == "ForceSuccess") return with_children(tree_.create<ForceSuccess>(name), e);
       return with_children(tree_.create<ForceFailure>(name), e);
@@ -239,7 +246,25 @@ class Importer {
            !e.children[1].children.empty() && e.children[1].attributes.size() == 1;
   }
 
-  Node& leaf(const XmlElement& e) {
+  // Whether `node` reads `e` as a leaf: no built-in control node or decorator is named so.
+  static bool is_leaf(const XmlElement& e) {
+    static const std::set<std::string, std::less<>> built_in = {"ReactiveSequence",
+                                                                "ReactiveFallback",
+                                                                "Sequence",
+                                                                "Fallback",
+                                                                "Parallel",
+                                                                "Inverter",
+                                                                "ForceSuccess",
+                                                                "ForceFailure",
+                                                                "Timeout",
+                                                                "Repeat",
+                                                                std::string(kMaxTriesId),
+                                                                "Control",
+                                                                "Decorator"};
+    return built_in.count(e.name) == 0 && unsupported().count(e.name) == 0;
+  }
+
+  Leaf& leaf(const XmlElement& e, const XmlElement* inverter = nullptr) {
     std::string id = e.name;
     std::string declared_as;
     if (e.name == "Action" || e.name == "Condition") {
@@ -254,7 +279,14 @@ class Importer {
     if (declared_as.empty()) {
       if (const auto d = declared_.find(id); d != declared_.end()) declared_as = d->second;
     }
-    XmlLeaf l{e, id, name_of(e, id), declared_as, {}, {id, {}}};
+    XmlLeaf l{e,
+              id,
+              name_of(e, id),
+              declared_as,
+              {},
+              {id, {}},
+              inverter,
+              inverter != nullptr ? name_of(*inverter, "Inverter") : std::string()};
     for (const XmlAttribute& a : e.attributes) {
       if (a.name == "name" || a.name == "ID") continue;
       l.ports.push_back(&a);

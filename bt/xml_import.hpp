@@ -33,6 +33,11 @@ struct XmlLeaf {
   /// The same as a leaf model: `id` and the ports, each with the type the file's model gives
   /// as its description (`<input_port name="arm" ...>arm</input_port>`; empty if none).
   LeafModel model;
+  /// The `<Inverter>` whose only child the leaf is, or null. A maker that reads the pair as one
+  /// negated condition returns a leaf whose model is `negated` (named `inverter_name`); the
+  /// Inverter is then not built. Otherwise it is, over the leaf the maker returned.
+  const XmlElement* inverter = nullptr;
+  std::string inverter_name;  ///< the Inverter's `name` ("Inverter" when it has none)
 };
 
 /// Makes the leaf for `leaf` in the tree (detached). Throws XmlError (at the element or at

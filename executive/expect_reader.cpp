@@ -1,3 +1,5 @@
+#include <map>
+
 #include "executive/literal_reader.hpp"
 #include "executive/message_text.hpp"
 #include "executive/section_readers.hpp"
@@ -102,7 +104,8 @@ Outcome read_outcome(const YamlReader& yaml, const Item& item) {
   return Outcome::TimeLimit;
 }
 
-// `min_<what>` and `max_<what>`, integers ≥ 0, min not above max.
+// `min_<what>` and `max_<what>`, integers ≥ 0, min not above max (counting bounds the block
+// already has: an override may give one of the two). An error is put at the key given here.
 void read_count_bounds(const YamlReader& yaml, const Mapping& m, const std::string& what,
                        std::optional<std::size_t>& min, std::optional<std::size_t>& max) {
   const auto lo = m.get("min_" + what);
@@ -110,39 +113,58 @@ void read_count_bounds(const YamlReader& yaml, const Mapping& m, const std::stri
   if (lo) min = static_cast<std::size_t>(yaml.integer(*lo, 0));
   if (hi) max = static_cast<std::size_t>(yaml.integer(*hi, 0));
   if (min && max && *min > *max) {
-    yaml.fail(*lo, "greater than max_" + what + " (" + std::to_string(*min) + " > " +
-                       std::to_string(*max) + "): no run can pass");
+    const std::string values = " (" + std::to_string(*min) + " > " + std::to_string(*max) + ")";
+    if (lo) yaml.fail(*lo, "greater than max_" + what + values + ": no run can pass");
+    yaml.fail(*hi, "less than min_" + what + values + ": no run can pass");
   }
 }
 
-}  // namespace
+// The keys of `expect:` and of its per-executive overrides.
+const std::vector<std::string>& expectation_keys() {
+  static const std::vector<std::string> keys = {"outcome",
+                                                "max_sim_time",
+                                                "min_sim_time",
+                                                "max_expansions",
+                                                "min_expansions",
+                                                "unachievable_condition",
+                                                "failure_class",
+                                                "min_conflicts",
+                                                "max_conflicts",
+                                                "min_priority_moves",
+                                                "max_priority_moves",
+                                                "first_action",
+                                                "expansions_of",
+                                                "facts"};
+  return keys;
+}
 
-Expectations read_expect(LoadContext& ctx, const Item& item) {
+// The executives an `expect:` block may override keys for.
+const std::vector<std::string>& executive_names() {
+  static const std::vector<std::string> names = {"pabt", "replan"};
+  return names;
+}
+
+// Puts the keys `m` gives into `e`, each in place of the value `e` had.
+void read_expectation_keys(LoadContext& ctx, const Mapping& m, Expectations& e) {
   const YamlReader& yaml = ctx.yaml;
-  const Mapping m = yaml.mapping(
-      item, "in expect",
-      {"outcome", "max_sim_time", "min_sim_time", "max_expansions", "min_expansions",
-       "unachievable_condition", "failure_class", "min_conflicts", "max_conflicts",
-       "min_priority_moves", "max_priority_moves", "first_action", "expansions_of", "facts"});
-  Expectations e;
-  e.mark = item.mark;
-  if (const auto v = m.get("outcome")) e.outcome = read_outcome(yaml, *v);
+  if (const auto v = m.get("outcome")) {
+    e.outcome = read_outcome(yaml, *v);
+    // A new outcome drops what was said about the old one.
+    e.unachievable_condition.reset();
+    e.failure_class.reset();
+  }
   const auto max_time = m.get("max_sim_time");
   const auto min_time = m.get("min_sim_time");
   if (max_time) e.max_sim_time = yaml.number(*max_time, Bound::NonNegative);
   if (min_time) e.min_sim_time = yaml.number(*min_time, Bound::NonNegative);
-  if (e.min_sim_time && e.max_sim_time && *e.min_sim_time > *e.max_sim_time) {
-    yaml.fail(*min_time, "greater than max_sim_time (" + format_number(*e.min_sim_time) + " > " +
-                             format_number(*e.max_sim_time) + "): no run can pass");
+  if ((min_time || max_time) && e.min_sim_time && e.max_sim_time &&
+      *e.min_sim_time > *e.max_sim_time) {
+    const std::string values = " (" + format_number(*e.min_sim_time) + " > " +
+                               format_number(*e.max_sim_time) + "): no run can pass";
+    if (min_time) yaml.fail(*min_time, "greater than max_sim_time" + values);
+    yaml.fail(*max_time, "less than min_sim_time" + values);
   }
-  const auto max_exp = m.get("max_expansions");
-  const auto min_exp = m.get("min_expansions");
-  if (max_exp) e.max_expansions = static_cast<std::size_t>(yaml.integer(*max_exp, 0));
-  if (min_exp) e.min_expansions = static_cast<std::size_t>(yaml.integer(*min_exp, 0));
-  if (e.min_expansions && e.max_expansions && *e.min_expansions > *e.max_expansions) {
-    yaml.fail(*min_exp, "greater than max_expansions (" + std::to_string(*e.min_expansions) +
-                            " > " + std::to_string(*e.max_expansions) + "): no run can pass");
-  }
+  read_count_bounds(yaml, m, "expansions", e.min_expansions, e.max_expansions);
   if (const auto v = m.get("unachievable_condition")) {
     if (e.outcome != Outcome::Unachievable) {
       fail(m.key_mark("unachievable_condition"),
@@ -161,6 +183,7 @@ Expectations read_expect(LoadContext& ctx, const Item& item) {
   read_count_bounds(yaml, m, "priority_moves", e.min_priority_moves, e.max_priority_moves);
   if (const auto v = m.get("first_action")) e.first_action = action_name(ctx, *v);
   if (const auto v = m.get("expansions_of")) {
+    e.expansions_of.clear();
     for (const Item& entry : yaml.sequence(*v)) {
       const Mapping x = yaml.mapping(entry, "in expansions_of", {"condition", "min", "max"});
       Expectations::ExpansionsOf bound;
@@ -179,8 +202,42 @@ Expectations read_expect(LoadContext& ctx, const Item& item) {
     }
   }
   if (const auto v = m.get("facts")) {
+    e.facts.clear();
     for (const Item& fact : yaml.sequence(*v))
       e.facts.push_back(read_fact(ctx, fact));
+  }
+}
+
+}  // namespace
+
+Expectations read_expect(LoadContext& ctx, const Item& item,
+                         std::map<std::string, Expectations, std::less<>>& by_executive) {
+  const YamlReader& yaml = ctx.yaml;
+  std::vector<std::string> allowed = expectation_keys();
+  allowed.insert(allowed.end(), executive_names().begin(), executive_names().end());
+  const Mapping m = yaml.mapping(item, "in expect", allowed);
+  Expectations e;
+  e.mark = item.mark;
+  read_expectation_keys(ctx, m, e);
+  // `pabt:` / `replan:`: the keys a run under that executive checks in place of the block's.
+  for (const std::string& executive : executive_names()) {
+    const auto v = m.get(executive);
+    if (!v) continue;
+    std::vector<std::string> keys = expectation_keys();
+    keys.insert(keys.end(), executive_names().begin(), executive_names().end());
+    const Mapping o = yaml.mapping(*v, "in expect's " + executive + " overrides", keys);
+    for (const std::string& nested : executive_names()) {
+      if (o.has(nested)) {
+        fail(o.key_mark(nested),
+             "'" + nested + "' inside expect's " + executive +
+                 " overrides: give each executive's overrides in expect: itself");
+      }
+    }
+    if (o.keys().empty()) yaml.fail(*v, "expect's " + executive + " overrides are empty");
+    Expectations for_it = e;
+    for_it.mark = v->mark;
+    read_expectation_keys(ctx, o, for_it);
+    by_executive.insert_or_assign(executive, std::move(for_it));
   }
   return e;
 }

@@ -103,7 +103,8 @@ ReplanStrategy::Break ReplanStrategy::why_broken(bt::Status status) {
     const std::string step(steps_[i]->name());
     for (const bt::Node* child : steps_[i]->children()) {
       if (child->status() != bt::Status::Failure) continue;
-      if (child->kind() == bt::NodeKind::Condition) {
+      // A precondition: a condition, or a disjunction's Fallback of conditions.
+      if (child->kind() == bt::NodeKind::Condition || child->kind() == bt::NodeKind::Fallback) {
         return {step + ": precondition " + std::string(child->name()) + " is false", purposes_[i]};
       }
       // The action: the step's last child, or the last child of the PPA over its effects.
@@ -161,31 +162,22 @@ bool ReplanStrategy::replan(std::optional<Outcome>& outcome) {
   // Safety first, as in PA-BT's tree, where nothing is ticked while a safety condition
   // fails but the subtree that restores it: while one fails, the plan restores the safety
   // conditions only; the task is planned for again once they hold.
-  std::vector<planner::Literal> goals;
+  std::vector<planner::Condition> goals;
   bool safe = true;
   for (const Safety& s : safety_) {
     goals.push_back(s.literal);
     safe = safe && (*s.check)();
   }
   if (safe) {
-    for (const planner::Condition& g : run_.current_goals()) {
-      // The plan search takes a conjunction of literals; a disjunction would need a search
-      // per choice of alternatives. Said, rather than planned for its first alternative.
-      if (g.is_disjunction()) {
-        end_unachievable(g.first(),
-                         "the baseline's plan search takes no any_of goals (" + g.to_string() +
-                             "): run it with PA-BT",
-                         outcome);
-        return false;
-      }
-      goals.push_back(g.first());
-    }
+    for (const planner::Condition& g : run_.current_goals())
+      goals.push_back(g);
   }
   safety_only_ = !safe;
   if (run_.report.plans.size() >= max_plans_) {
     const auto goal = run_.first_unmet_goal();
-    end_unachievable(goal.value_or(goals.empty() ? planner::Literal{"goal", {}} : goals.front()),
-                     "plan limit reached (" + std::to_string(max_plans_) + " plans)", outcome);
+    end_unachievable(
+        goal.value_or(goals.empty() ? planner::Literal{"goal", {}} : goals.front().first()),
+        "plan limit reached (" + std::to_string(max_plans_) + " plans)", outcome);
     return false;
   }
 

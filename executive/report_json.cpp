@@ -73,53 +73,65 @@ void read_optional(const Json& j, const char* key, T& value) {
   if (const auto it = j.find(key); it != j.end()) it->get_to(value);
 }
 
+// A part whose fields are all required and plain is described once, by a function that names
+// each field with its key, `fields(field, part)`: `write_fields` and `read_fields` run it with
+// the direction's `field`, so a key cannot differ between writing and reading.
+template <typename Part, typename Fields>
+void write_fields(Json& j, const Part& part, Fields fields) {
+  j = Json::object();
+  fields([&](const char* key, const auto& value) { j[key] = value; }, part);
+}
+template <typename Part, typename Fields>
+void read_fields(const Json& j, Part& part, Fields fields) {
+  fields([&](const char* key, auto& value) { j.at(key).get_to(value); }, part);
+}
+
+constexpr auto kUndoneConditionFields = [](auto&& field, auto& u) {
+  field("condition", u.condition);
+  field("achieved_by", u.achieved_by);
+  field("undone_by", u.undone_by);
+  field("t", u.time);
+};
+
+constexpr auto kCycleFields = [](auto&& field, auto& c) {
+  field("actions", c.actions);
+  field("repeats", c.repeats);
+  field("since", c.since);
+  field("planner_calls", c.refinements);
+  field("undone", c.undone);
+};
+
+constexpr auto kPlanningStepFields = [](auto&& field, auto& s) {
+  field("t", s.time);
+  field("planner_call_cpu_seconds", s.planner_calls.cpu_seconds);
+  field("action_start_cpu_seconds", s.action_starts.cpu_seconds);
+  field("planner_call_collision_checks", s.planner_calls.work.collision_checks);
+  field("planner_call_ik_solves", s.planner_calls.work.ik_solves);
+  field("action_start_collision_checks", s.action_starts.work.collision_checks);
+  field("action_start_ik_solves", s.action_starts.work.ik_solves);
+};
+
 }  // namespace
 
 void to_json(Json& j, const UndoneCondition& u) {
-  j = {{"condition", u.condition},
-       {"achieved_by", u.achieved_by},
-       {"undone_by", u.undone_by},
-       {"t", u.time}};
+  write_fields(j, u, kUndoneConditionFields);
 }
 void from_json(const Json& j, UndoneCondition& u) {
-  j.at("condition").get_to(u.condition);
-  j.at("achieved_by").get_to(u.achieved_by);
-  j.at("undone_by").get_to(u.undone_by);
-  j.at("t").get_to(u.time);
+  read_fields(j, u, kUndoneConditionFields);
 }
 
 void to_json(Json& j, const CycleReport& c) {
-  j = {{"actions", c.actions},
-       {"repeats", c.repeats},
-       {"since", c.since},
-       {"planner_calls", c.refinements},
-       {"undone", c.undone}};
+  write_fields(j, c, kCycleFields);
 }
 void from_json(const Json& j, CycleReport& c) {
-  j.at("actions").get_to(c.actions);
-  j.at("repeats").get_to(c.repeats);
-  j.at("since").get_to(c.since);
-  j.at("planner_calls").get_to(c.refinements);
-  j.at("undone").get_to(c.undone);
+  read_fields(j, c, kCycleFields);
 }
 
 void to_json(Json& j, const PlanningStep& s) {
-  j = {{"t", s.time},
-       {"planner_call_cpu_seconds", s.planner_calls.cpu_seconds},
-       {"action_start_cpu_seconds", s.action_starts.cpu_seconds},
-       {"planner_call_collision_checks", s.planner_calls.work.collision_checks},
-       {"planner_call_ik_solves", s.planner_calls.work.ik_solves},
-       {"action_start_collision_checks", s.action_starts.work.collision_checks},
-       {"action_start_ik_solves", s.action_starts.work.ik_solves}};
+  write_fields(j, s, kPlanningStepFields);
 }
 void from_json(const Json& j, PlanningStep& s) {
-  j.at("t").get_to(s.time);
-  j.at("planner_call_cpu_seconds").get_to(s.planner_calls.cpu_seconds);
-  j.at("action_start_cpu_seconds").get_to(s.action_starts.cpu_seconds);
-  j.at("planner_call_collision_checks").get_to(s.planner_calls.work.collision_checks);
-  j.at("planner_call_ik_solves").get_to(s.planner_calls.work.ik_solves);
-  j.at("action_start_collision_checks").get_to(s.action_starts.work.collision_checks);
-  j.at("action_start_ik_solves").get_to(s.action_starts.work.ik_solves);
+  read_fields(j, s, kPlanningStepFields);
 }
 
 void to_json(Json& j, const ActionEvent& a) {
@@ -161,25 +173,26 @@ void from_json(const executive::Json& j, Report& w) {
 
 namespace pabt::planner::manipulation {
 
+namespace {
+
+constexpr auto kMotionFields = [](auto&& field, auto& m) {
+  field("base_plans", m.base_plans);
+  field("arm_plans", m.arm_plans);
+  field("failed_plans", m.failed_plans);
+  field("timed_out_plans", m.timed_out_plans);
+  field("ik_queries", m.ik_queries);
+  field("cpu_seconds", m.planning_cpu_seconds);
+  field("all_planning_collision_checks", m.planning_work.collision_checks);
+  field("all_planning_ik_solves", m.planning_work.ik_solves);
+};
+
+}  // namespace
+
 void to_json(executive::Json& j, const MotionStats& m) {
-  j = {{"base_plans", m.base_plans},
-       {"arm_plans", m.arm_plans},
-       {"failed_plans", m.failed_plans},
-       {"timed_out_plans", m.timed_out_plans},
-       {"ik_queries", m.ik_queries},
-       {"cpu_seconds", m.planning_cpu_seconds},
-       {"all_planning_collision_checks", m.planning_work.collision_checks},
-       {"all_planning_ik_solves", m.planning_work.ik_solves}};
+  executive::write_fields(j, m, kMotionFields);
 }
 void from_json(const executive::Json& j, MotionStats& m) {
-  j.at("base_plans").get_to(m.base_plans);
-  j.at("arm_plans").get_to(m.arm_plans);
-  j.at("failed_plans").get_to(m.failed_plans);
-  j.at("timed_out_plans").get_to(m.timed_out_plans);
-  j.at("ik_queries").get_to(m.ik_queries);
-  j.at("cpu_seconds").get_to(m.planning_cpu_seconds);
-  j.at("all_planning_collision_checks").get_to(m.planning_work.collision_checks);
-  j.at("all_planning_ik_solves").get_to(m.planning_work.ik_solves);
+  executive::read_fields(j, m, kMotionFields);
 }
 
 }  // namespace pabt::planner::manipulation

@@ -7,8 +7,10 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "planner/condition.hpp"
@@ -169,7 +171,19 @@ struct Scenario {
   std::vector<SafetySpec> safety;
   std::optional<TreeFileSpec> tree;
   Limits limits;
+  /// The `expect:` block, as written for a run under either executive.
   std::optional<Expectations> expect;
+  /// The block with an executive's overrides (`expect: {..., replan: {...}}`) in place, by the
+  /// executive's name ("pabt", "replan"); only those the block overrides keys for.
+  std::map<std::string, Expectations, std::less<>> expect_by_executive;
+
+  /// What a run under `executive` ("pabt" or "replan") must show: the block, with that
+  /// executive's overrides in place; nullopt when the file has no `expect:`.
+  std::optional<Expectations> expect_for(std::string_view executive) const {
+    if (const auto it = expect_by_executive.find(executive); it != expect_by_executive.end())
+      return it->second;
+    return expect;
+  }
   /// Tags of each object, by object name (objects without tags are absent).
   std::vector<std::pair<std::string, std::vector<std::string>>> object_tags;
   /// Where each named entity was defined, for errors found after loading (unknown arm, ...).

@@ -135,7 +135,7 @@ Scenario load(const std::filesystem::path& file, const LoadOptions& options) {
   if (const auto v = top.get("tree")) s.tree = read_tree_file(ctx, *v, s.world.base_dir);
   if (const auto v = top.get("limits")) read_limits(ctx, *v, s.limits);
   check_steps_per_tick(ctx, s, top.get("physics"), top.get("limits"));
-  if (const auto v = top.get("expect")) s.expect = read_expect(ctx, *v);
+  if (const auto v = top.get("expect")) s.expect = read_expect(ctx, *v, s.expect_by_executive);
 
   // Names may be used before (or without) the section that defines them: check them last.
   ctx.run_deferred_checks();

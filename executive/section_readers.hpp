@@ -4,6 +4,7 @@
 // section's keys, types and values, defines the names it introduces and registers checks of
 // the names it uses with the LoadContext.
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -86,6 +87,9 @@ TreeFileSpec read_tree_file(LoadContext& ctx, const Item& item,
                             const std::filesystem::path& base_dir);
 
 // expect_reader.cpp
-Expectations read_expect(LoadContext& ctx, const Item& item);
+/// The `expect:` block; its `pabt:` and `replan:` overrides, each applied to a copy of the
+/// block, go into `by_executive` under the executive's name.
+Expectations read_expect(LoadContext& ctx, const Item& item,
+                         std::map<std::string, Expectations, std::less<>>& by_executive);
 
 }  // namespace pabt::executive

@@ -26,6 +26,24 @@ const ActionEffects* deleter_of(const Literal& literal, const std::vector<Action
   return nullptr;
 }
 
+// The effect that makes the disjunction `node` false (see `find_conflict`), or null.
+const ActionEffects* undoer_of_disjunction(const bt::Node& node,
+                                           const std::vector<ActionEffects>& effects,
+                                           const LiteralIndex& literals) {
+  const std::vector<const Literal*> all = literals.alternatives(node);
+  const std::vector<const Literal*> relied = literals.relied_on(node);
+  for (const ActionEffects& e : effects) {
+    const bool undoes = std::all_of(relied.begin(), relied.end(), [&](const Literal* l) {
+      return makes_false(e.adds, e.deletes, *l);
+    });
+    const bool keeps = std::any_of(all.begin(), all.end(), [&](const Literal* l) {
+      return makes_true(e.adds, e.deletes, *l);
+    });
+    if (undoes && !keeps) return &e;
+  }
+  return nullptr;
+}
+
 // The leftmost sibling left of `branch` in `parent` (a Sequence) that one of the effects
 // makes false, from index `from` on.
 std::optional<ConflictReport> leftmost_conflict_in(const bt::ControlNode& parent,
@@ -36,6 +54,12 @@ std::optional<ConflictReport> leftmost_conflict_in(const bt::ControlNode& parent
   for (auto left_it = siblings.begin(); left_it != siblings.end() && *left_it != &branch;
        ++left_it) {
     const bt::Node* left = *left_it;
+    if (!literals.alternatives(*left).empty()) {
+      if (const ActionEffects* e = undoer_of_disjunction(*left, effects, literals)) {
+        return ConflictReport{e->action, std::string(left->name()), left->id()};
+      }
+      continue;
+    }
     const Literal* needed = literals.achieved_by(*left);
     if (needed == nullptr) continue;
     if (const Literal* served = literals.served_by(*left)) {
@@ -94,6 +118,35 @@ bool LiteralIndex::is_guard(const bt::Node& node) const {
   // The kind first: most nodes a conflict check reads are conditions.
   return node.kind() == bt::NodeKind::Fallback && node.id() < guards_.size() &&
          guards_[node.id()] && node.children().size() == 2;
+}
+
+void LiteralIndex::add_disjunction(const bt::Node& disjunction) {
+  if (disjunctions_.size() <= disjunction.id()) disjunctions_.resize(disjunction.id() + 1, false);
+  disjunctions_[disjunction.id()] = true;
+}
+
+bool LiteralIndex::is_disjunction(const bt::Node& node) const {
+  return node.kind() == bt::NodeKind::Fallback && node.id() < disjunctions_.size() &&
+         disjunctions_[node.id()];
+}
+
+std::vector<const Literal*> LiteralIndex::alternatives(const bt::Node& node) const {
+  std::vector<const Literal*> out;
+  if (!is_disjunction(node)) return out;
+  for (const bt::Node* child : node.children()) {
+    if (const Literal* l = achieved_by(*child)) out.push_back(l);
+  }
+  return out;
+}
+
+std::vector<const Literal*> LiteralIndex::relied_on(const bt::Node& node) const {
+  if (!is_disjunction(node)) return {};
+  const auto kids = node.children();
+  for (auto it = kids.rbegin(); it != kids.rend(); ++it) {
+    if ((*it)->kind() != bt::NodeKind::PpaFallback) continue;
+    if (const Literal* l = achieved_by(**it)) return {l};
+  }
+  return alternatives(node);
 }
 
 const Literal* LiteralIndex::served_by(const bt::Node& node) const {

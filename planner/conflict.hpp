@@ -36,10 +36,20 @@ class LiteralIndex {
   /// For a guard, the literal whose truth makes its subtree unnecessary; null otherwise.
   const Literal* served_by(const bt::Node& node) const;
 
+  /// Marks `disjunction`, a `Fallback` of a disjunctive goal's or precondition's alternatives
+  /// (the book's Remark 7.1), each a planner condition or the PPA subtree it grew into.
+  void add_disjunction(const bt::Node& disjunction);
+  /// For a disjunction: its alternatives' literals, in order; empty for anything else.
+  std::vector<const Literal*> alternatives(const bt::Node& node) const;
+  /// For a disjunction: the alternatives the tree holds it through (see `find_conflict`).
+  std::vector<const Literal*> relied_on(const bt::Node& node) const;
+
  private:
   bool is_guard(const bt::Node& node) const;
+  bool is_disjunction(const bt::Node& node) const;
   std::vector<const Literal*> by_id_;
   std::vector<bool> guards_;
+  std::vector<bool> disjunctions_;
 };
 
 /// Builds a guard for a subtree hoisted out of the PPA subtree of `served`: a detached
@@ -51,6 +61,17 @@ using GuardMaker = std::function<bt::ControlNode&(const Literal& served)>;
 /// one of the `effects` makes false. An action never conflicts with what it adds itself. A
 /// guard's subtree is not needed by what comes after a sibling that achieves the guard's
 /// literal: by the time that is ticked, the literal holds.
+///
+/// A disjunction (`any_of(a, b)`) is made false only when all its alternatives are, so an
+/// effect undoes it when it makes false every alternative the tree holds it through and makes
+/// none true. The tree holds it through the last alternative it grew a PPA subtree for: a
+/// Fallback ticks alternative k only when 1 … k-1 failed, and PA-BT expands the first failing
+/// condition it reaches, so alternatives before it had failed and those after it are not
+/// needed. With no alternative grown, the disjunction held through the world, by whichever
+/// alternative holds, which the tree does not know: then only an effect that makes every
+/// alternative false undoes it for sure. (Counting each alternative as a plain precondition
+/// would call an action that makes `served(tea)` false a conflict with `any_of(served(tea),
+/// served(coffee))` held through the coffee.)
 std::optional<ConflictReport> find_conflict(const bt::Node& unit,
                                             const std::vector<ActionEffects>& effects,
                                             const LiteralIndex& literals);

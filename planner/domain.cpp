@@ -126,8 +126,9 @@ const ActionTemplate* Domain::action_template(std::string_view name) const {
 }
 
 bt::LeafModel Domain::condition_model(const Literal& literal) const {
-  // A negated condition is its own leaf type: `not_door_open`, with the predicate's ports.
-  bt::LeafModel model{literal.negated ? "not_" + literal.predicate : literal.predicate, {}};
+  // A negated condition is its predicate's leaf, negated: `<Inverter><door_open .../></Inverter>`
+  // in BT.CPP XML, where a leaf named `not_door_open` would be a predicate of its own.
+  bt::LeafModel model{literal.predicate, {}, literal.negated};
   const PredicateDef* def = predicate(literal.predicate);
   if (def == nullptr || def->param_types.size() != literal.args.size()) return model;
   const std::vector<std::string> names = port_names(*def);

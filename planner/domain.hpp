@@ -56,8 +56,8 @@ struct ActionInstance {
   std::vector<std::string> args{};
   /// Preconditions that hold through any of their literals (the book's Remark 7.1), ticked
   /// after `preconditions` and before the action: PA-BT puts each in the sequence as a
-  /// Fallback of its conditions, each expanded when it fails. The baseline's plan search and
-  /// the conflict checks read `preconditions` only.
+  /// Fallback of its conditions, each expanded when it fails. The baseline's plan search
+  /// grounds the instance once per choice of alternatives (relevant_actions.hpp).
   std::vector<Condition> any_of_preconditions{};
 };
 

@@ -93,6 +93,7 @@ bt::Node& PabtPlanner::make_condition_node(const Condition& condition) {
   auto& fallback = tree_.create<bt::Fallback>(condition.to_string());
   for (const Literal& l : condition.any_of)
     fallback.add_child(make_condition(l));
+  literals_.add_disjunction(fallback);  // conflict checks read it as one condition
   return fallback;
 }
 

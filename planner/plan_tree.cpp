@@ -1,5 +1,6 @@
 #include "planner/plan_tree.hpp"
 
+#include "bt/fallback.hpp"
 #include "bt/ppa_fallback.hpp"
 #include "planner/literal_condition.hpp"
 
@@ -21,6 +22,18 @@ bt::SequenceWithMemory& build_plan_tree(bt::Tree& tree, const Domain& domain,
         "step " + std::to_string(plan.child_count() + 1) + ": " + inst.name);
     for (const Literal& pre : inst.preconditions)
       seq.add_child(condition(pre));
+    // A disjunctive precondition is checked as PA-BT's tree checks it, a Fallback of its
+    // alternatives: the plan chose one, but any that holds lets the action run.
+    for (const Condition& pre : inst.any_of_preconditions) {
+      if (!pre.is_disjunction()) {
+        seq.add_child(condition(pre.first()));
+        continue;
+      }
+      auto& any = tree.create<bt::Fallback>(pre.to_string());
+      for (const Literal& l : pre.any_of)
+        any.add_child(condition(l));
+      seq.add_child(any);
+    }
     bt::Action& action = tree.adopt(inst.make_action(), inst.name);
     tree.set_model(action, domain.action_model(inst));
     if (inst.adds.empty()) {  // nothing to judge it by but its own result

@@ -35,6 +35,9 @@ using LiteralBinder = std::function<std::function<bool()>(const Literal&)>;
 /// stopped by it; PA-BT halts a `Place` as soon as the object rests in the region), and the
 /// run report counts such a halt as a completion, as it does PA-BT's.
 ///
+/// A disjunctive precondition (`ActionInstance::any_of_preconditions`) is a `Fallback` named
+/// `any_of(...)` of its alternatives' conditions, after the plain ones, as in PA-BT's tree.
+///
 /// Steps are named `step N: <instance>`, effects monitors `done: <instance>`.
 ///
 /// Conditions are evaluated through `bind` (empty: `domain.bind`), bound once per node as

@@ -42,19 +42,29 @@ double RelaxedCost::estimate(const LiteralSet& state) {
   if (heuristic_ == SearchHeuristic::Blind) {
     // Still detect dead ends, which costs one h_max pass and keeps the search optimal.
     propagate(state, false);
-    for (LiteralId g : problem_.goals) {
-      if (cost_[g] == kUnreachable) return kUnreachable;
+    for (std::size_t g = 0; g < problem_.goals.size(); ++g) {
+      if (goal_cost(g) == kUnreachable) return kUnreachable;
     }
     return 0.0;
   }
   const bool use_sum = heuristic_ == SearchHeuristic::Add;
   propagate(state, use_sum);
   double h = 0.0;
-  for (LiteralId g : problem_.goals) {
-    if (cost_[g] == kUnreachable) return kUnreachable;
-    h = use_sum ? h + cost_[g] : std::max(h, cost_[g]);
+  for (std::size_t g = 0; g < problem_.goals.size(); ++g) {
+    const double c = goal_cost(g);
+    if (c == kUnreachable) return kUnreachable;
+    h = use_sum ? h + c : std::max(h, c);
   }
   return h;
+}
+
+double RelaxedCost::goal_cost(std::size_t goal) const {
+  // A disjunction costs its cheapest alternative: reaching that one is enough (still
+  // admissible under h_max).
+  double c = kUnreachable;
+  for (LiteralId id : problem_.goals[goal])
+    c = std::min(c, cost_[id]);
+  return c;
 }
 
 }  // namespace pabt::planner

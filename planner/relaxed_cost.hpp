@@ -9,7 +9,8 @@
 namespace pabt::planner {
 
 /// The heuristic of the plan search: the cost of reaching the goals from a state when delete
-/// effects are ignored (Bonet and Geffner's HSP heuristics).
+/// effects are ignored (Bonet and Geffner's HSP heuristics). A disjunctive goal costs its
+/// cheapest alternative.
 enum class SearchHeuristic {
   /// h_add: a literal costs the cheapest achiever's cost plus the *sum* of its preconditions'
   /// costs; the goals cost the sum of theirs. Not admissible (shared subgoals count twice) but
@@ -35,6 +36,8 @@ class RelaxedCost {
   /// The relaxed cost of every literal from `state` (`kUnreachable` for those out of reach),
   /// by literal id. (With `Blind`, h_max costs: 0 or unreachable would say nothing.)
   const std::vector<double>& literal_costs(const LiteralSet& state);
+  /// The relaxed cost of goal `goal` (its cheapest alternative) after the last call.
+  double goal_cost(std::size_t goal) const;
 
  private:
   void propagate(const LiteralSet& state, bool use_sum);

@@ -13,6 +13,20 @@ std::optional<LiteralId> RelevantActions::find(const Literal& literal) const {
   return static_cast<LiteralId>(it - literals.begin());
 }
 
+bool RelevantActions::goals_hold(const LiteralSet& state) const {
+  return std::all_of(goals.begin(), goals.end(), [&](const std::vector<LiteralId>& alternatives) {
+    return std::any_of(alternatives.begin(), alternatives.end(),
+                       [&](LiteralId id) { return state.contains(id); });
+  });
+}
+
+std::string RelevantActions::goal_text(std::size_t goal) const {
+  Condition c;
+  for (LiteralId id : goals[goal])
+    c.any_of.push_back(literals[id]);
+  return c.to_string();
+}
+
 namespace {
 
 using Context = std::vector<LiteralId>;  // sorted
@@ -41,8 +55,26 @@ struct Collected {
   ActionInstance instance;
   LiteralId purpose = 0;
   std::vector<LiteralId> pre, add;
-  std::vector<LiteralId> offered_for;  // literals whose achievers returned it
+  std::vector<std::vector<LiteralId>> any_pre;  // the alternatives of each disjunctive one
+  std::vector<LiteralId> offered_for;           // literals whose achievers returned it
 };
+
+// Every choice of one alternative from each disjunction (their cartesian product, in order:
+// the first alternatives first); one empty choice when there is no disjunction.
+std::vector<std::vector<LiteralId>> choices(const std::vector<std::vector<LiteralId>>& any_pre) {
+  std::vector<std::vector<LiteralId>> out{{}};
+  for (const std::vector<LiteralId>& alternatives : any_pre) {
+    std::vector<std::vector<LiteralId>> next;
+    for (const std::vector<LiteralId>& prefix : out) {
+      for (LiteralId a : alternatives) {
+        next.push_back(prefix);
+        next.back().push_back(a);
+      }
+    }
+    out = std::move(next);
+  }
+  return out;
+}
 
 // Builds the table of literals and the queue of literals whose achievers are due.
 class Collector {
@@ -73,6 +105,11 @@ class Collector {
       c.pre.push_back(need(p, before));
       before.push_back(c.pre.back());
     }
+    for (const Condition& disjunction : inst.any_of_preconditions) {
+      std::vector<LiteralId>& alternatives = c.any_pre.emplace_back();
+      for (const Literal& l : disjunction.any_of)
+        alternatives.push_back(need(l, before));
+    }
     for (const Literal& l : inst.adds)
       c.add.push_back(intern(l));
     c.purpose = purpose;
@@ -86,6 +123,9 @@ class Collector {
     }
     collected_.push_back(std::move(c));
   }
+
+  /// Whether `literal` holds in the world now (evaluated once per literal).
+  bool holds(const Literal& literal) { return holds_now_[intern(literal)]; }
 
   bool has_due() const { return !due_.empty(); }
   LiteralId next_due() {
@@ -115,12 +155,17 @@ class Collector {
         for (const Context& k : contexts_[l])
           add_minimal(contexts, k);
       }
+      const std::vector<std::vector<LiteralId>> chosen = choices(c.any_pre);
       for (const Context& k : contexts) {
-        GroundAction a{c.instance, out_.literals[c.purpose], c.pre, c.add, del};
-        for (LiteralId id : k) {
-          if (std::find(a.pre.begin(), a.pre.end(), id) == a.pre.end()) a.pre.push_back(id);
+        for (const std::vector<LiteralId>& choice : chosen) {
+          GroundAction a{c.instance, out_.literals[c.purpose], c.pre, c.add, del};
+          for (const std::vector<LiteralId>* extra : {&choice, &k}) {
+            for (LiteralId id : *extra) {
+              if (std::find(a.pre.begin(), a.pre.end(), id) == a.pre.end()) a.pre.push_back(id);
+            }
+          }
+          out_.actions.push_back(std::move(a));
         }
-        out_.actions.push_back(std::move(a));
       }
     }
     return std::move(out_);
@@ -165,12 +210,24 @@ class Collector {
 
 }  // namespace
 
-RelevantActions collect_relevant_actions(const Domain& domain, const std::vector<Literal>& goals,
+RelevantActions collect_relevant_actions(const Domain& domain, const std::vector<Condition>& goals,
                                          const std::function<bool(const Literal&)>& holds,
                                          const RelevanceBounds& bounds) {
   Collector c(holds);
-  for (const Literal& g : goals)
-    c.out().goals.push_back(c.need(g, {}));
+  for (const Condition& g : goals) {
+    // A disjunctive goal that holds now is kept through the alternatives that hold: the others
+    // are not needed, and their achievers not computed (PA-BT's Fallback, which succeeds
+    // through them, does not expand the others either).
+    std::vector<Literal> needed;
+    for (const Literal& l : g.any_of) {
+      if (c.holds(l)) needed.push_back(l);
+    }
+    if (needed.empty()) needed = g.any_of;
+    std::vector<LiteralId> alternatives;
+    for (const Literal& l : needed)
+      alternatives.push_back(c.need(l, {}));
+    c.out().goals.push_back(std::move(alternatives));
+  }
   while (c.has_due()) {
     if (c.out().instantiations >= bounds.max_instantiations) {
       c.out().stopped = "expansion limit reached (" + std::to_string(bounds.max_instantiations) +

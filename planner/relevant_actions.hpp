@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/condition.hpp"
 #include "planner/domain.hpp"
 #include "planner/literal.hpp"
 #include "planner/literal_set.hpp"
@@ -18,7 +19,8 @@ struct GroundAction {
   ActionInstance instance;
   /// The literal whose achievers it came from (what the step is for, in reports).
   Literal purpose;
-  /// The instance's preconditions, then its context's (see `RelevantActions`).
+  /// The instance's preconditions, one alternative of each of its disjunctive ones, then its
+  /// context's (see `RelevantActions`).
   std::vector<LiteralId> pre;
   std::vector<LiteralId> add;
   /// The known literals its delete patterns match (wildcards resolved), less its own adds: an
@@ -44,10 +46,21 @@ struct GroundAction {
 /// dropped; goals have none). That is domain knowledge the search needs: `reachable(arm,
 /// blocker)` comes after `hand_empty(arm)` in `Pick`'s list because the arm reaches for an
 /// object only with an empty hand, which the predicates' effects alone do not say.
+///
+/// **Disjunctions** (`Condition::any_of`, the book's Remark 7.1) are grounded as a PDDL
+/// planner's translator grounds a disjunctive precondition: the action is split into one ground
+/// copy per choice of one alternative from each of its disjunctive preconditions
+/// (`ActionInstance::any_of_preconditions`), each copy a plain STRIPS action, so the search and
+/// its heuristic need no disjunctions inside actions. Every alternative is needed, in the
+/// context of the instance's plain preconditions (they are ticked first). A disjunctive goal
+/// stays a disjunction: it holds in a state when any of its alternatives does (`goals_hold`),
+/// and relaxed costs take its cheapest alternative. One that holds now is kept through the
+/// alternatives that hold: the others are not needed.
 struct RelevantActions {
   std::vector<Literal> literals;  ///< by id
   LiteralSet now;                 ///< the literals that hold in the world now
-  std::vector<LiteralId> goals;
+  /// One entry per goal: its alternatives (one for a plain literal), in the goal's order.
+  std::vector<std::vector<LiteralId>> goals;
   /// In the order the instances were found (cheapest first per literal), one per context.
   std::vector<GroundAction> actions;
   /// Needed literals without any achiever, with the domain's reason (`why_not`).
@@ -58,6 +71,10 @@ struct RelevantActions {
   std::optional<std::string> stopped;
 
   std::optional<LiteralId> find(const Literal& literal) const;
+  /// Whether every goal holds in `state` (a disjunctive one: through any alternative).
+  bool goals_hold(const LiteralSet& state) const;
+  /// The goal's literal, or `any_of(...)` of its alternatives.
+  std::string goal_text(std::size_t goal) const;
 };
 
 /// What bounds the collection of relevant actions.
@@ -69,7 +86,7 @@ struct RelevanceBounds {
 
 /// Collects the relevant actions for `goals` (see `RelevantActions`), evaluating literals in
 /// the world now with `holds` (each literal once).
-RelevantActions collect_relevant_actions(const Domain& domain, const std::vector<Literal>& goals,
+RelevantActions collect_relevant_actions(const Domain& domain, const std::vector<Condition>& goals,
                                          const std::function<bool(const Literal&)>& holds,
                                          const RelevanceBounds& bounds);
 

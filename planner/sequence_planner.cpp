@@ -66,12 +66,16 @@ struct OpenEntry {
   }
 };
 
-// The first goal that does not hold now (the one a failed search names), or the first goal.
-Literal first_open_goal(const RelevantActions& p, const std::vector<Literal>& goals) {
-  for (LiteralId g : p.goals) {
-    if (!p.now.contains(g)) return p.literals[g];
+// The first goal that does not hold now (the one a failed search names; a disjunction's first
+// alternative), or the first goal.
+Literal first_open_goal(const RelevantActions& p, const std::vector<Condition>& goals) {
+  for (const std::vector<LiteralId>& alternatives : p.goals) {
+    if (std::none_of(alternatives.begin(), alternatives.end(),
+                     [&](LiteralId id) { return p.now.contains(id); })) {
+      return p.literals[alternatives.front()];
+    }
   }
-  return goals.empty() ? Literal{"goal", {}} : goals.front();
+  return goals.empty() ? Literal{"goal", {}} : goals.front().first();
 }
 
 }  // namespace
@@ -79,7 +83,7 @@ Literal first_open_goal(const RelevantActions& p, const std::vector<Literal>& go
 SequencePlanner::SequencePlanner(const Domain& domain, SearchOptions options)
     : domain_(domain), options_(std::move(options)) {}
 
-SequencePlan SequencePlanner::plan(const std::vector<Literal>& goals_in) const {
+SequencePlan SequencePlanner::plan(const std::vector<Condition>& goals_in) const {
   const Stopwatch sw;
   SequencePlan out;
   const SearchLimits& limits = options_.limits;
@@ -93,8 +97,8 @@ SequencePlan SequencePlanner::plan(const std::vector<Literal>& goals_in) const {
     return r;
   };
 
-  std::vector<Literal> goals;
-  for (const Literal& g : goals_in) {
+  std::vector<Condition> goals;
+  for (const Condition& g : goals_in) {
     if (std::find(goals.begin(), goals.end(), g) == goals.end()) goals.push_back(g);
   }
   const std::function<bool(const Literal&)> holds =
@@ -111,7 +115,7 @@ SequencePlan SequencePlanner::plan(const std::vector<Literal>& goals_in) const {
   out.literals = p.literals.size();
   out.ground_actions = p.actions.size();
 
-  if (p.now.contains_all(p.goals)) {  // nothing to do (even if collection stopped early)
+  if (p.goals_hold(p.now)) {  // nothing to do (even if collection stopped early)
     out.found = true;
     return finish(std::move(out));
   }
@@ -126,12 +130,25 @@ SequencePlan SequencePlanner::plan(const std::vector<Literal>& goals_in) const {
   if (h0 == kUnreachable) {
     RelaxedCost relaxed(p, SearchHeuristic::Max);
     const std::vector<double> cost = relaxed.literal_costs(p.now);
-    for (LiteralId g : p.goals) {
-      if (cost[g] != kUnreachable) continue;
-      std::set<LiteralId> seen;
+    for (std::size_t g = 0; g < p.goals.size(); ++g) {
+      if (relaxed.goal_cost(g) != kUnreachable) continue;
+      const std::vector<LiteralId>& alternatives = p.goals[g];
       std::optional<LiteralId> cause;
-      out.failed_goal = p.literals[g];
-      out.reason = explain_unreachable(p, cost, g, seen, cause);
+      for (LiteralId a : alternatives) {
+        std::set<LiteralId> seen;
+        std::optional<LiteralId> why;
+        const std::string text = explain_unreachable(p, cost, a, seen, why);
+        if (alternatives.size() == 1) {
+          out.reason = text;
+        } else {
+          out.reason +=
+              (out.reason.empty() ? "no alternative of " + p.goal_text(g) + " can be reached: "
+                                  : std::string("; ")) +
+              p.literals[a].to_string() + ": " + text;
+        }
+        if (!cause) cause = why;
+      }
+      out.failed_goal = p.literals[alternatives.front()];
       if (cause) out.blocked_at = p.literals[*cause];
       break;
     }
@@ -151,7 +168,7 @@ SequencePlan SequencePlanner::plan(const std::vector<Literal>& goals_in) const {
     const OpenEntry top = open.top();
     open.pop();
     if (nodes[top.node].g > best_g[nodes[top.node].state]) continue;  // reached cheaper since
-    if (nodes[top.node].state.contains_all(p.goals)) {
+    if (p.goals_hold(nodes[top.node].state)) {
       for (std::uint32_t n = top.node; n != 0; n = nodes[n].parent) {
         const GroundAction& a = p.actions[nodes[n].action];
         out.steps.push_back({a.instance, a.purpose});

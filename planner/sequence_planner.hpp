@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/condition.hpp"
 #include "planner/domain.hpp"
 #include "planner/literal.hpp"
 #include "planner/relaxed_cost.hpp"
@@ -53,8 +54,10 @@ struct SequencePlan {
   std::vector<PlanStep> steps;  ///< in execution order; empty when the goals hold already
   double cost = 0.0;            ///< the sum of the steps' costs (with `extra_cost`)
 
-  Literal failed_goal;  ///< not found: the goal the search names (see `SequencePlanner`)
-  std::string reason;   ///< not found: why
+  /// Not found: the goal the search names (see `SequencePlanner`; a disjunction's first
+  /// alternative).
+  Literal failed_goal;
+  std::string reason;  ///< not found: why
   /// Not found because nothing achieves this literal from the world now (the end of
   /// `reason`'s chain of needs: `path_clear(cube)` below the goal `in_region(cube, goal_zone)`,
   /// a mover parked on the route): what blocks, for the report; nullopt when the search failed
@@ -94,6 +97,14 @@ struct SequencePlan {
 /// regression search spends its budget on such sets, whereas every forward state is a state
 /// the model can reach.
 ///
+/// **Disjunctions and negations.** A goal or a precondition may be `any_of` several literals,
+/// and a literal may be negated. A disjunctive precondition is grounded by splitting the
+/// instance, one ground action per choice of alternatives, as PDDL translators ground
+/// disjunctive preconditions; a disjunctive goal holds through any alternative
+/// (relevant_actions.hpp). So the search picks the cheapest alternative, where PA-BT's
+/// Fallback tries them in their order. A negated literal is a literal of its own, made true by
+/// a delete of its positive and false by an add (planner/effects.hpp).
+///
 /// **Failure.** When a goal cannot be reached even with delete effects ignored, that goal is
 /// named, with the chain down to a literal nothing achieves and the domain's reason for it;
 /// when a bound is reached, or the reachable states are exhausted, the first goal that does
@@ -102,8 +113,9 @@ class SequencePlanner {
  public:
   explicit SequencePlanner(const Domain& domain, SearchOptions options = {});
 
-  /// Searches for a plan that makes every goal hold, from the world now.
-  SequencePlan plan(const std::vector<Literal>& goals) const;
+  /// Searches for a plan that makes every goal hold, from the world now (a disjunctive goal:
+  /// any of its alternatives).
+  SequencePlan plan(const std::vector<Condition>& goals) const;
 
   const SearchOptions& options() const { return options_; }
 

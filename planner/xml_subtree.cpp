@@ -63,7 +63,10 @@ bt::Node& read_xml_subtree(bt::Tree& tree, const Domain& domain, std::string_vie
       if (leaf.declared_as == "Action") {
         fail(leaf.element.at, "'" + leaf.id + "' is a predicate: a Condition, not an Action");
       }
-      return Literal{leaf.id, arguments(leaf, port_names(*def), "predicate '" + leaf.id + "'")};
+      // Under an Inverter, the negated literal (`<Inverter><door_open .../></Inverter>`: `not
+      // door_open(...)`), which the planner expands as such.
+      return Literal{leaf.id, arguments(leaf, port_names(*def), "predicate '" + leaf.id + "'"),
+                     leaf.inverter != nullptr};
     }
     if (const ActionTemplate* t = domain.action_template(leaf.id)) {
       if (leaf.declared_as == "Condition") {
@@ -104,7 +107,7 @@ bt::Node& read_xml_subtree(bt::Tree& tree, const Domain& domain, std::string_vie
   return bt::read_btcpp_xml(tree, text, [&](const bt::XmlLeaf& leaf) -> bt::Leaf& {
     if (std::optional<Literal> literal = check(leaf)) {
       // The file's name, readable as the author wrote it; the literal is what is checked.
-      return make_condition(*literal, leaf.name);
+      return make_condition(*literal, literal->negated ? leaf.inverter_name : leaf.name);
     }
     if (next >= bound.size() || !same_place(actions.back().at, leaf.element.at)) {
       throw std::logic_error("read_xml_subtree: the file's actions changed between passes");

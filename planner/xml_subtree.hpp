@@ -4,7 +4,9 @@
 // tree, or a tree exported earlier), its leaves bound to a domain: an element named by a
 // predicate is a condition (`<holding arm="left" object="cube"/>`), one named by an action
 // template is an action (`<Pick arm="left" object="cube"/>`), their ports are the predicate's
-// parameters (`port_names`) and the template's (`ActionTemplate::params`).
+// parameters (`port_names`) and the template's (`ActionTemplate::params`). A predicate's leaf
+// alone under an `<Inverter>` is one negated condition (`not door_open(kitchen_door)`), named
+// as the Inverter is: what the export writes for one.
 
 #include <functional>
 #include <string_view>

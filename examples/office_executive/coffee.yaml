@@ -23,3 +23,11 @@ expect:
     - event_fired: door_swings_shut
     - halted: GoTo(kitchen)
     - action_order: [OpenDoor(kitchen_door), GoTo(kitchen), MakeCoffee(coffee), Serve(coffee)]
+  # The replanning baseline runs a plan whose steps check their preconditions when they start:
+  # its GoTo(kitchen) fails when the door shuts (nothing halts it), and the new plan opens the
+  # door again. Its facts, in place of the ones above (docs/scenario-format.md, expect).
+  replan:
+    facts:
+      - event_fired: door_swings_shut
+      - never_started: CloseDoor(*)
+      - action_order: [OpenDoor(kitchen_door), OpenDoor(kitchen_door), GoTo(kitchen), Serve(coffee)]

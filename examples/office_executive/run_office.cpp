@@ -68,9 +68,11 @@ int main(int argc, char** argv) {
               << " DOT snapshots\n";
     if (!report_file.empty()) std::ofstream(report_file) << pabt::executive::to_json(report);
 
-    pabt::executive::Expectations expect =
-        scenario.expect.value_or(pabt::executive::Expectations{});
-    if (!scenario.expect) expect.outcome = pabt::executive::Outcome::GoalReached;
+    // The expect: block as it reads for this executive (its replan: overrides, if any).
+    const std::optional<pabt::executive::Expectations> given =
+        scenario.expect_for(pabt::executive::to_string(options.executive));
+    pabt::executive::Expectations expect = given.value_or(pabt::executive::Expectations{});
+    if (!given) expect.outcome = pabt::executive::Outcome::GoalReached;
     const auto unmet = pabt::executive::unmet_expectations(expect, report, executive.tree());
     for (const std::string& u : unmet)
       std::cout << "unmet: " << u << "\n";

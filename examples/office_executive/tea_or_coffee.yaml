@@ -3,7 +3,8 @@
 # only: PA-BT puts Fallback(served(tea), served(coffee)) in the tree, grows both alternatives,
 # finds no way to make tea and serves the coffee; then it closes the door the robot opened on
 # its way, a goal achieved by an action that deletes door_open(kitchen_door). The replanning
-# baseline takes no any_of goal (its run ends unachievable, saying so): run it with PA-BT.
+# baseline plans for the alternative it can reach, the coffee, and closes the door on its way
+# back, before serving: a plan two seconds shorter than the tree's order.
 name: office_tea_or_coffee
 domain: {name: office, plugin: office_domain.so}
 facts: [robot_at(office)]
@@ -18,3 +19,8 @@ expect:
     - never_started: Serve(tea)
     - completed: CloseDoor(kitchen_door)
     - action_order: [OpenDoor(kitchen_door), MakeCoffee(coffee), Serve(coffee), CloseDoor(kitchen_door)]
+  replan:
+    max_sim_time: 15
+    facts:
+      - never_started: Serve(tea)
+      - action_order: [OpenDoor(kitchen_door), MakeCoffee(coffee), CloseDoor(kitchen_door), Serve(coffee)]

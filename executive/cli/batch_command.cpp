@@ -46,8 +46,9 @@ batch::JobInfo describe(const batch::Job& job) {
   try {
     const executive::Scenario s = load(job.file, job.seed);
     info.scenario = s.name;
-    if (s.expect && s.expect->outcome) {
-      info.expected_outcome = std::string(executive::to_string(*s.expect->outcome));
+    const std::optional<executive::Expectations> expect = s.expect_for(job.executive);
+    if (expect && expect->outcome) {
+      info.expected_outcome = std::string(executive::to_string(*expect->outcome));
     }
   } catch (const std::exception& e) {
     info.expected_outcome.clear();

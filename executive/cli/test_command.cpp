@@ -70,8 +70,9 @@ Row run_one(const std::filesystem::path& file, const TestArgs& a, executive::Exe
     row.outcome = std::string(executive::to_string(r.outcome));
     row.sim_time = fixed1(r.sim_time);
     row.expansions = std::to_string(r.expansions());
-    executive::Expectations expect = s.expect.value_or(executive::Expectations{});
-    if (!s.expect) expect.outcome = executive::Outcome::GoalReached;
+    const std::optional<executive::Expectations> given = s.expect_for(executive);
+    executive::Expectations expect = given.value_or(executive::Expectations{});
+    if (!given) expect.outcome = executive::Outcome::GoalReached;
     if (expect.outcome) row.expected = std::string(executive::to_string(*expect.outcome));
     const auto unmet = executive::unmet_expectations(expect, r, exec.tree());
     if (unmet.empty()) {
@@ -99,7 +100,7 @@ void add_test_command(CLI::App& app, int& exit_code) {
   add_domain_plugin_option(*cmd, args->plugins);
   cmd->add_option("--executive", args->executive,
                   "pabt, replan, or both (every file with each; an expect: block describes "
-                  "both executives' runs)")
+                  "both executives' runs, but for the keys its pabt: or replan: overrides give)")
       ->check(CLI::IsMember({"pabt", "replan", "both"}))
       ->default_str("pabt");
   cmd->add_option("--trace", args->trace,

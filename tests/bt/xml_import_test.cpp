@@ -5,9 +5,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "bt/sequence.hpp"
 #include "bt/xml_export.hpp"
 #include "bt/xml_import.hpp"
 #include "every_kind.hpp"
+#include "tests/support/btcpp_structure.hpp"
 
 namespace pabt::bt {
 namespace {
@@ -74,6 +76,57 @@ TEST(XmlImport, NodeKindsComeBackBySemantics) {
   const auto& pick = static_cast<const Leaf&>(*copy.find_by_name("Pick(cube)").back());
   EXPECT_EQ(pick.kind(), NodeKind::Action);
   EXPECT_EQ(pick.model(), (LeafModel{"Pick", {{"object", "cube", "object"}}}));
+}
+
+// `not door_open(d)` under a Sequence: a negated condition, as the planner makes one.
+void build_negated(Tree& tree) {
+  auto& root = tree.create<Sequence>("goals");
+  auto& closed = tree.condition("not door_open(d)", [] { return true; });
+  tree.set_model(closed, {"door_open", {{"door", "d", "door"}}, true});
+  root.add_child(closed);
+  tree.set_root(root);
+}
+
+TEST(XmlImport, ANegatedConditionIsWrittenUnderAnInverterAndReadBackAsOne) {
+  Tree original;
+  build_negated(original);
+  const std::string xml = to_btcpp_xml(original);
+  EXPECT_THAT(xml, HasSubstr("<ReactiveSequence name=\"goals\">\n"
+                             "      <Inverter name=\"not door_open(d)\">\n"
+                             "        <door_open name=\"door_open\" door=\"d\"/>\n"
+                             "      </Inverter>\n"));
+  EXPECT_THAT(xml, HasSubstr("<Condition ID=\"door_open\">"));
+  EXPECT_EQ(test::btcpp_structure_problem(xml), std::nullopt) << xml;
+
+  // A reader that knows negated conditions folds the pair back into one.
+  Tree folded;
+  folded.set_root(read_btcpp_xml(folded, xml, [&](const XmlLeaf& l) -> Leaf& {
+    auto& c =
+        folded.condition(l.inverter != nullptr ? l.inverter_name : l.name, [] { return true; });
+    LeafModel model = l.model;
+    model.negated = l.inverter != nullptr;
+    folded.set_model(c, model);
+    return c;
+  }));
+  ASSERT_EQ(folded.root()->children().size(), 1u);
+  const Node& leaf = *folded.root()->children().front();
+  EXPECT_EQ(leaf.kind(), NodeKind::Condition);
+  EXPECT_EQ(leaf.name(), "not door_open(d)");
+  EXPECT_EQ(to_btcpp_xml(folded), xml);
+
+  // One that does not keeps the Inverter, which ticks the same; the file is the same again.
+  Tree structural;
+  structural.set_root(read(structural, xml));
+  EXPECT_EQ(structural.root()->children().front()->kind(), NodeKind::Inverter);
+  EXPECT_EQ(to_btcpp_xml(structural), xml);
+}
+
+TEST(XmlImport, AnInverterOverAnythingButALeafStaysAnInverter) {
+  Tree tree;
+  tree.set_root(
+      read(tree, document("    <Inverter name=\"i\"><Sequence><A/></Sequence></Inverter>")));
+  EXPECT_EQ(tree.root()->kind(), NodeKind::Inverter);
+  EXPECT_EQ(tree.root()->children().front()->kind(), NodeKind::SequenceWithMemory);
 }
 
 TEST(XmlImport, AHandWrittenReactiveFallbackOverAFallbackIsNoPpaFallback) {

@@ -71,22 +71,26 @@ pabt_add_unit_tests(pabt_domain_binding_tests LAYER executive
   SOURCES domain_binding_test.cpp
   LIBS pabt_office_example pabt_executive nlohmann_json::nlohmann_json)
 
-# The example's own program, as a consumer runs it, with trace, DOT snapshots and report: under
-# PA-BT the scenario's expect: block decides (it describes PA-BT's run: GoTo(kitchen) halted by
-# the tree when the door shuts); the baseline, whose GoTo(kitchen) fails there instead, must
-# reach the goal.
+# The example's own program, as a consumer runs it, with trace, DOT snapshots and report, under
+# each executive; the scenario's expect: block decides, with its replan: overrides for the
+# baseline (coffee.yaml: PA-BT's tree halts GoTo(kitchen) when the door shuts, the baseline's
+# GoTo(kitchen) fails there instead; tea_or_coffee.yaml: a disjunctive and a negated goal).
 add_executable(run_office ${PABT_OFFICE_EXAMPLE}/run_office.cpp)
 target_link_libraries(run_office PRIVATE pabt_office_example pabt_options)
-foreach(executive pabt replan)
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/office_${executive})
-  add_test(NAME examples.office_executive.${executive}
-           COMMAND run_office ${PABT_OFFICE_EXAMPLE}/coffee.yaml --executive ${executive}
-                   --trace ${out}/trace.jsonl --dot ${out}/dot --report ${out}/report.json)
+foreach(scenario coffee tea_or_coffee)
+  foreach(executive pabt replan)
+    set(name examples.office_executive.${executive})
+    if(NOT scenario STREQUAL "coffee")
+      set(name examples.office_executive.${scenario}.${executive})
+    endif()
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/office_${scenario}_${executive})
+    add_test(NAME ${name}
+             COMMAND run_office ${PABT_OFFICE_EXAMPLE}/${scenario}.yaml --executive ${executive}
+                     --trace ${out}/trace.jsonl --dot ${out}/dot --report ${out}/report.json)
+    set_tests_properties(${name} PROPERTIES LABELS unit
+                         PASS_REGULAR_EXPRESSION "office_${scenario}: goal_reached.*expectations met")
+  endforeach()
 endforeach()
-set_tests_properties(examples.office_executive.pabt PROPERTIES LABELS unit
-                     PASS_REGULAR_EXPRESSION "office_coffee: goal_reached.*expectations met")
-set_tests_properties(examples.office_executive.replan PROPERTIES LABELS unit
-                     PASS_REGULAR_EXPRESSION "office_coffee: goal_reached after")
 
 # The office domain as a plugin of the `pabt` program (docs/writing-a-domain.md, "As a plugin"),
 # built from the example's sources against the headers only, as an installed consumer builds it

@@ -383,6 +383,38 @@ TEST(ScenarioExpectations, UnachievableWithACondition) {
   EXPECT_EQ(s.expect->unachievable_condition->to_string(), "in_region(*, shelf)");
 }
 
+TEST(ScenarioExpectations, AnExecutivesOverridesReplaceTheKeysTheyGive) {
+  const Scenario s = load_scenario(data_path("good/expect_per_executive.yaml"), test_options());
+  // PA-BT has no overrides here: the block as written.
+  const std::optional<Expectations> pabt = s.expect_for("pabt");
+  ASSERT_TRUE(pabt.has_value());
+  EXPECT_EQ(pabt->outcome, Outcome::Unachievable);
+  ASSERT_TRUE(pabt->unachievable_condition.has_value());
+  EXPECT_EQ(pabt->max_sim_time, 20.0);
+  ASSERT_EQ(pabt->facts.size(), 1u);
+  EXPECT_EQ(pabt->facts[0].name, "Pick(*)");
+
+  const std::optional<Expectations> replan = s.expect_for("replan");
+  ASSERT_TRUE(replan.has_value());
+  EXPECT_EQ(replan->outcome, Outcome::GoalReached);
+  // The new outcome drops what was said of the old one; the keys left out are the block's.
+  EXPECT_FALSE(replan->unachievable_condition.has_value());
+  EXPECT_EQ(replan->max_sim_time, 20.0);
+  ASSERT_EQ(replan->facts.size(), 2u);  // the override's list, in place of the block's
+  EXPECT_EQ(replan->facts[0].kind, ExpectedFact::Kind::Started);
+  EXPECT_EQ(replan->facts[0].name, "MoveTo(*)");
+  EXPECT_EQ(replan->facts[1].name, "Push(*)");
+  EXPECT_EQ(replan->mark.line, 12);
+}
+
+TEST(ScenarioExpectations, WithoutOverridesBothExecutivesReadTheBlock) {
+  const Scenario s = load_scenario(data_path("good/unachievable.yaml"), test_options());
+  EXPECT_TRUE(s.expect_by_executive.empty());
+  ASSERT_TRUE(s.expect_for("replan").has_value());
+  EXPECT_EQ(s.expect_for("replan")->outcome, Outcome::Unachievable);
+  EXPECT_EQ(s.expect_for("pabt")->unachievable_condition, s.expect->unachievable_condition);
+}
+
 TEST(ScenarioOptions, SeedOptionReplacesTheFilesSeed) {
   LoadOptions options = test_options();
   options.seed = 9;

@@ -7,6 +7,7 @@ pabt_add_unit_tests(pabt_core_tests LAYER core
     goal_order_test.cpp
     dead_precondition_resample_test.cpp
     disjunctive_conditions_test.cpp
+    disjunction_conflict_test.cpp
     domain_checks_test.cpp
     stale_subtree_refresh_test.cpp
     example_7_3_test.cpp

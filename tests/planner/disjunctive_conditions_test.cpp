@@ -9,10 +9,13 @@
 
 #include <set>
 
+#include "bt/xml_export.hpp"
 #include "planner/condition.hpp"
 #include "planner/effects.hpp"
 #include "planner/pabt_planner.hpp"
+#include "planner/plan_tree.hpp"
 #include "planner/sequence_planner.hpp"
+#include "planner/xml_subtree.hpp"
 #include "strips_world.hpp"
 
 namespace pabt::planner {
@@ -193,6 +196,134 @@ TEST(Not, TheBaselinePlansForANegatedGoal) {
   for (const PlanStep& s : plan.steps)
     steps.push_back(s.instance.name);
   EXPECT_THAT(steps, ::testing::UnorderedElementsAre("Disarm", "Enter", "CloseDoor"));
+}
+
+std::vector<std::string> step_names(const SequencePlan& plan) {
+  std::vector<std::string> out;
+  for (const PlanStep& s : plan.steps)
+    out.push_back(s.instance.name);
+  return out;
+}
+
+TEST(AnyOf, TheBaselinePlansForTheAlternativeThatCanBeReached) {
+  Office office({L("machine_ok")});  // no tea: the kettle is broken
+  const SequencePlanner planner(office.domain);
+  const SequencePlan plan =
+      planner.plan({Condition::either({L("served(tea)"), L("served(coffee)")})});
+  ASSERT_TRUE(plan.found) << plan.reason;
+  EXPECT_THAT(step_names(plan), ElementsAre("MakeCoffee"));
+}
+
+TEST(AnyOf, TheBaselineNeedsNoPlanWhenAnAlternativeHolds) {
+  Office office({L("served(coffee)")});
+  const SequencePlan plan = SequencePlanner(office.domain)
+                                .plan({Condition::either({L("served(tea)"), L("served(coffee)")})});
+  ASSERT_TRUE(plan.found) << plan.reason;
+  EXPECT_TRUE(plan.steps.empty());
+  // Kept through the coffee: the tea is not needed, and its achievers are not computed (PA-BT's
+  // Fallback does not expand it either).
+  EXPECT_EQ(plan.instantiations, 0u);
+}
+
+TEST(AnyOf, TheBaselineNamesEveryAlternativeWhenNoneCanBeReached) {
+  Office office({});
+  const SequencePlan plan = SequencePlanner(office.domain)
+                                .plan({Condition::either({L("served(tea)"), L("served(coffee)")})});
+  ASSERT_FALSE(plan.found);
+  EXPECT_EQ(plan.failed_goal, L("served(tea)"));
+  EXPECT_THAT(plan.reason, ::testing::HasSubstr("any_of(served(tea), served(coffee))"));
+  EXPECT_THAT(plan.reason, ::testing::HasSubstr("served(tea): Brew needs kettle_ok"));
+  EXPECT_THAT(plan.reason, ::testing::HasSubstr("served(coffee): MakeCoffee needs machine_ok"));
+  ASSERT_TRUE(plan.blocked_at.has_value());
+  EXPECT_EQ(*plan.blocked_at, L("kettle_ok"));
+}
+
+// Walking in needs the key or the door unlocked; the door is locked, and the key is on its
+// hook. The baseline grounds Walk once per alternative, as PDDL translators split a
+// disjunctive precondition, and plans TakeKey first.
+struct KeyOffice : Office {
+  KeyOffice() : Office({}) {
+    domain.add_predicate({"arrived",
+                          {},
+                          [this](const Literal& l) { return [this, l] { return world.holds(l); }; },
+                          ""});
+    add("TakeKey", {}, {}, {L("has_key")}, {}, {"has_key"},
+        [](const Literal& g) { return g == L("has_key"); });
+    add("Walk", {Condition::either({L("has_key"), L("door_unlocked")})}, {}, {L("arrived")}, {},
+        {"arrived"}, [](const Literal& g) { return g == L("arrived"); });
+  }
+};
+
+TEST(AnyOf, TheBaselineAchievesAnAlternativeOfADisjunctivePrecondition) {
+  KeyOffice office;
+  const SequencePlan plan = SequencePlanner(office.domain).plan({L("arrived")});
+  ASSERT_TRUE(plan.found) << plan.reason;
+  EXPECT_THAT(step_names(plan), ElementsAre("TakeKey", "Walk"));
+}
+
+TEST(AnyOf, TheBaselineUsesAnAlternativeOfADisjunctivePreconditionThatHolds) {
+  KeyOffice office;
+  office.world.facts.insert(L("door_unlocked"));
+  const SequencePlan plan = SequencePlanner(office.domain).plan({L("arrived")});
+  ASSERT_TRUE(plan.found) << plan.reason;
+  EXPECT_THAT(step_names(plan), ElementsAre("Walk"));
+}
+
+TEST(AnyOf, TheBaselinesPlanTreeChecksADisjunctivePreconditionAsAFallback) {
+  KeyOffice office;
+  office.world.facts.insert(L("door_unlocked"));
+  const SequencePlan plan = SequencePlanner(office.domain).plan({L("arrived")});
+  ASSERT_TRUE(plan.found) << plan.reason;
+  bt::Tree tree([] { return 0.0; });
+  auto& root = build_plan_tree(tree, office.domain, plan.steps, "plan");
+  tree.set_root(root);
+  ASSERT_EQ(root.child_count(), 1u);
+  const bt::Node& step = root.child(0);
+  ASSERT_EQ(step.children().size(), 2u);  // the precondition, then the action's done-monitor
+  EXPECT_EQ(step.children()[0]->kind(), bt::NodeKind::Fallback);
+  EXPECT_EQ(step.children()[0]->name(), "any_of(has_key, door_unlocked)");
+  bt::Status s = bt::Status::Running;
+  for (int i = 0; i < 5 && s == bt::Status::Running; ++i)
+    s = tree.tick();  // an action's start takes effect after the tick that reached it
+  EXPECT_EQ(s, bt::Status::Success);
+  EXPECT_TRUE(office.world.holds(L("arrived")));
+}
+
+TEST(AnyOf, TheBaselineKeepsADisjunctiveGoalWithANegatedOne) {
+  // The tea or the coffee, and the door left shut, which brewing coffee does not touch.
+  Office office({L("machine_ok"), L("door_open")});
+  const SequencePlan plan =
+      SequencePlanner(office.domain)
+          .plan({Condition::either({L("served(tea)"), L("served(coffee)")}), negated("door_open")});
+  ASSERT_TRUE(plan.found) << plan.reason;
+  EXPECT_THAT(step_names(plan), ::testing::UnorderedElementsAre("MakeCoffee", "CloseDoor"));
+}
+
+TEST(Not, ExportsToBtcppXmlAsAnInvertedPredicateAndReadsBackNegated) {
+  Office office({L("door_open")});
+  bt::Tree tree([] { return 0.0; });
+  PabtPlanner planner(tree, office.domain);
+  planner.initialize({negated("door_open")});
+  const std::string xml = bt::to_btcpp_xml(tree);
+  EXPECT_THAT(xml, ::testing::HasSubstr("<Inverter name=\"not door_open\">"));
+  EXPECT_THAT(xml, ::testing::HasSubstr("<door_open name=\"door_open\"/>"));
+  EXPECT_THAT(xml, ::testing::Not(::testing::HasSubstr("not_door_open")));
+
+  bt::Tree copy([] { return 0.0; });
+  std::vector<const LiteralCondition*> made;
+  copy.set_root(read_xml_subtree(
+      copy, office.domain, xml, [&](const Literal& l, std::string_view name) -> LiteralCondition& {
+        auto& c = copy.adopt(std::make_unique<LiteralCondition>(l, office.domain.bind(l)), name);
+        copy.set_model(c, office.domain.condition_model(l));
+        made.push_back(&c);
+        return c;
+      }));
+  ASSERT_EQ(made.size(), 1u);
+  EXPECT_EQ(made[0]->literal(), negated("door_open"));
+  EXPECT_EQ(made[0]->name(), "not door_open");
+  EXPECT_EQ(made[0]->parent(), copy.root());    // no Inverter left between them
+  EXPECT_EQ(copy.tick(), bt::Status::Failure);  // the door is open
+  EXPECT_EQ(bt::to_btcpp_xml(copy), xml);
 }
 
 TEST(Effects, ANegatedLiteralIsMadeTrueByADeleteAndFalseByAnAdd) {

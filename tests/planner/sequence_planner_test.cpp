@@ -144,7 +144,7 @@ TEST_F(CubeAndSphereSearch, DefaultHeuristicFindsAnOptimalPlanToo) {
 }
 
 TEST_F(CubeAndSphereSearch, InformedSearchExpandsFewerNodesThanBlind) {
-  const std::vector<Literal> goal{L("in_region(cube, goal)")};
+  const std::vector<Condition> goal{L("in_region(cube, goal)")};
   const SequencePlan add = SequencePlanner(domain, with(SearchHeuristic::Add)).plan(goal);
   const SequencePlan blind = SequencePlanner(domain, with(SearchHeuristic::Blind)).plan(goal);
   ASSERT_TRUE(add.found);

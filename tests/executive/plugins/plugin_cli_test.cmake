@@ -29,7 +29,7 @@ if(n LESS 2)
 endif()
 
 # Disjunctive and negated goals through a scenario: any_of(served(tea), served(coffee)) and
-# not door_open(kitchen_door), under PA-BT (the baseline refuses the any_of, and says so).
+# not door_open(kitchen_door), under PA-BT and under the baseline, whose plan search takes both.
 set(tea "${SOURCE}/examples/office_executive/tea_or_coffee.yaml")
 expect_run(0 ARGS test ${tea} --dot-dir ${WORK}/tea_dot
            OUT_MATCH "office_tea_or_coffee +goal_reached +goal_reached .* pass")
@@ -40,8 +40,8 @@ file(READ "${final_dot}" dot)
 if(NOT dot MATCHES "any_of\\(served\\(tea\\), served\\(coffee\\)\\)" OR NOT dot MATCHES "not door_open\\(kitchen_door\\)")
   message(FATAL_ERROR "the final tree of tea_or_coffee.yaml lacks its any_of or not node:\n${dot}")
 endif()
-expect_run(1 ARGS run ${tea} --executive replan
-           OUT_MATCH "unachievable: served\\(tea\\) \\(the baseline's plan search takes no any_of goals")
+expect_run(0 ARGS test ${tea} --executive replan
+           OUT_MATCH "office_tea_or_coffee +goal_reached +goal_reached .* pass")
 
 # The trace is the same on a second run (one seed, one trace).
 expect_run(0 ARGS test ${coffee} --trace ${WORK}/t2.jsonl)
@@ -52,10 +52,10 @@ if(differ)
 endif()
 
 # Both executives: each run has its own files. The expect: block describes PA-BT's run (the
-# tree halts GoTo(kitchen) when the door shuts); the baseline's GoTo fails there instead, so
-# under the baseline the test fails on that fact alone, and its run reaches the goal.
-expect_run(1 ARGS test ${coffee} --executive both --report ${WORK}/both.json
-           OUT_MATCH "office_coffee \\(pabt\\) .* pass\n.*office_coffee \\(replan\\) +goal_reached .*FAIL .*expected action 'GoTo\\(kitchen\\)' to be halted")
+# tree halts GoTo(kitchen) when the door shuts); the baseline's GoTo fails there instead, which
+# its replan: overrides say.
+expect_run(0 ARGS test ${coffee} --executive both --report ${WORK}/both.json
+           OUT_MATCH "office_coffee \\(pabt\\) .* pass\n.*office_coffee \\(replan\\) +goal_reached .* pass")
 foreach(kind pabt replan)
   if(NOT EXISTS "${WORK}/both.coffee.${kind}.json")
     message(FATAL_ERROR "pabt test --executive both wrote no both.coffee.${kind}.json")
