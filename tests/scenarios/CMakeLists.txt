@@ -30,6 +30,16 @@ if(Python3_Interpreter_FOUND)
     COMMAND Python3::Interpreter ${PABT_SOURCE_ROOT}/scripts/make-pabt-mobile7.py --check)
   set_tests_properties(robots.pabt_mobile7_generated PROPERTIES LABELS unit TIMEOUT 60)
 endif()
+# Mutated scenario files and URDFs through `pabt validate` and `pabt run`
+# (scripts/mutation-check.py, docs/fuzzing.md): the oracle's own self-test, then a small seeded
+# sample (about 20 s), so the checker stays under test; the big run is in docs/fuzzing.md.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli.mutation
+    COMMAND Python3::Interpreter ${PABT_SOURCE_ROOT}/scripts/mutation-check.py --self-test
+            --pabt $<TARGET_FILE:pabt> --scenarios 160 --urdfs 40 --generated 0
+            --run-sample 0.25 -j 2 -q --work ${CMAKE_CURRENT_BINARY_DIR}/mutation)
+  set_tests_properties(cli.mutation PROPERTIES LABELS mutation TIMEOUT 300)
+endif()
 # A robot whose arm the scenario declares as a group (robot.arms), with held joints and
 # prismatic, continuous and mimic joints (issue 22).
 add_test(NAME scenario.group_arm_pick_place
