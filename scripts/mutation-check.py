@@ -519,22 +519,36 @@ def u_long_chain(rng, root):
         previous = f"chain_{k}"
 
 
-def u_deep_nesting(rng, root):
-    links = root.findall("link")
-    if not links:
-        return
-    e = rng.choice(links)
-    for _ in range(rng.choice([10, 1000, 30000])):
-        e = ET.SubElement(e, rng.choice(["visual", "collision", "x"]))
-
-
 URDF_TREE_MUTATIONS = [
     (u_delete_element, 15), (u_duplicate_element, 12), (u_attribute, 30), (u_self_loop, 6),
     (u_joint_type, 6), (u_mesh, 8), (u_unknown_link, 6), (u_limits, 6), (u_long_chain, 3),
-    (u_deep_nesting, 2),
 ]
+def t_duplicate_attribute(rng, text):
+    """An attribute written twice in its tag (`<link name="a" name="b">`): ElementTree cannot
+    hold that, so it is an edit of the written text."""
+    spots = list(re.finditer(r'\s([a-z_]+)="([^"]*)"', text))
+    if not spots:
+        return text
+    s = rng.choice(spots)
+    twin = f' {s.group(1)}="{rng.choice([s.group(2), "other", "", "nan"])}"'
+    return text[: s.end()] + twin + text[s.end() :]
+
+
+def t_deep_nesting(rng, text):
+    """Elements nested 10 to 30 000 deep inside a link: written as text, since ElementTree's
+    writer recurses."""
+    spots = list(re.finditer(r"<link\b[^>]*?(?<!/)>", text))
+    if not spots:
+        return text
+    s = rng.choice(spots)
+    n = rng.choice([10, 1000, 30000])
+    tag = rng.choice(["visual", "collision", "x"])
+    return text[: s.end()] + f"<{tag}>" * n + f"</{tag}>" * n + text[s.end() :]
+
+
 URDF_BYTE_MUTATIONS = [(b_flip, 3), (b_insert, 3), (b_delete, 2), (b_truncate, 1), (b_duplicate, 1),
-                       (m_number, 6)]
+                       (m_number, 6), (t_duplicate_attribute, 4),
+                       (t_deep_nesting, 2)]
 
 
 def weighted(rng, table):
@@ -659,6 +673,17 @@ def check_files(result, scenario, urdf, opts, env):
             result.findings.append(("run-refused-accepted", r.stderr.strip()[:300], r))
 
 
+def guarded_case(make, index, inputs, opts, env):
+    """A case whose mutation or bookkeeping raised is a finding of the checker, not the end of a
+    long run."""
+    try:
+        return make(index, inputs, opts, env)
+    except Exception as e:  # noqa: BLE001 - reported with the case, and the run goes on
+        r = Result(f"{make.__name__[0]}{index:05d}", "?", [])
+        r.findings.append(("checker-error", repr(e), Call(["mutation-check.py"], 0, repr(e), 0)))
+        return r
+
+
 def scenario_case(index, seeds, opts, env):
     rng = random.Random(f"{opts.seed}/scenario/{index}")
     seed = rng.choice(seeds)
@@ -758,7 +783,7 @@ def self_test():
 
 # Inputs that are refused as shipped (the loader tests' bad files): used as seeds without
 # asking validate first, which would cost a call each.
-KNOWN_BAD = ("tests/executive/data/bad/",)
+KNOWN_BAD = ("tests/executive/data/bad/", "tests/scenarios/data/")
 
 
 def prepare_seeds(opts, source, env):
@@ -857,9 +882,9 @@ def main():
 
     results = []
     with concurrent.futures.ThreadPoolExecutor(opts.jobs) as pool:
-        futures = [pool.submit(scenario_case, i, pool_scenarios, opts, env)
+        futures = [pool.submit(guarded_case, scenario_case, i, pool_scenarios, opts, env)
                    for i in range(opts.scenarios)]
-        futures += [pool.submit(urdf_case, i, robots, opts, env) for i in range(opts.urdfs)]
+        futures += [pool.submit(guarded_case, urdf_case, i, robots, opts, env) for i in range(opts.urdfs)]
         for n, f in enumerate(futures, 1):
             results.append(f.result())
             if not opts.quiet and n % 500 == 0:

@@ -80,6 +80,16 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf, const RobotOption
   if (const std::size_t line = text.line_deeper_than(kMaxUrdfDepth))
     throw WorldError(urdf.string() + ":" + std::to_string(line) + ": elements nest deeper than " +
                      std::to_string(kMaxUrdfDepth) + " levels (a URDF needs five)");
+  if (const auto bad = text.attribute_with_percent()) {
+    std::string shown = bad->value.substr(0, 60);  // one line, of a readable length
+    for (char& c : shown)
+      if (static_cast<unsigned char>(c) < 0x20) c = '?';
+    if (shown.size() < bad->value.size()) shown += "...";
+    throw WorldError(urdf.string() + ":" + std::to_string(bad->line) + ": <" + bad->element + "> " +
+                     bad->attribute + "=\"" + shown +
+                     "\": a '%' is refused in a URDF attribute other than a filename (urdfdom "
+                     "passes such values to printf as the format)");
+  }
   std::string errors;
   const urdf::ModelInterfaceSharedPtr model = parse(text.text(), errors);
   // urdfdom returns a model even when it logged errors: it drops a collision whose geometry

@@ -1,6 +1,7 @@
 #include "world/urdf_text.hpp"
 
 #include <algorithm>
+#include <string_view>
 
 namespace pabt::world {
 
@@ -19,14 +20,29 @@ std::size_t UrdfText::line_at(std::size_t offset) const {
   return 1 + static_cast<std::size_t>(std::count(text_.begin(), text_.begin() + offset, '\n'));
 }
 
-// A scan of the tags only: comments, CDATA, declarations and processing instructions are
-// skipped whole, a quoted attribute value may hold '>'. Malformed text is left to the parser.
-std::size_t UrdfText::line_deeper_than(std::size_t max_depth) const {
-  std::size_t depth = 0;
+std::size_t UrdfText::tag_end(std::size_t start) const {
+  char quote = 0;
+  for (std::size_t j = start + 1; j < text_.size(); ++j) {
+    const char c = text_[j];
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '>') {
+      return j;
+    }
+  }
+  return std::string::npos;
+}
+
+// A scan of the tags only: malformed text is left to the parser.
+template <class OnTag, class OnClose>
+void UrdfText::scan_tags(OnTag on_tag, OnClose on_close) const {
   std::size_t i = text_.find('<');
   while (i != std::string::npos) {
     const std::string_view rest = std::string_view(text_).substr(i);
     std::size_t end = std::string::npos;
+    bool stop = false;
     if (rest.starts_with("<!--")) {
       end = text_.find("-->", i + 4);
       if (end != std::string::npos) end += 2;
@@ -37,28 +53,69 @@ std::size_t UrdfText::line_deeper_than(std::size_t max_depth) const {
       end = text_.find('>', i);
     } else if (rest.starts_with("</")) {
       end = text_.find('>', i);
-      if (depth > 0) --depth;
+      stop = on_close();
     } else {
-      char quote = 0;
-      for (std::size_t j = i + 1; j < text_.size(); ++j) {
-        const char c = text_[j];
-        if (quote != 0) {
-          if (c == quote) quote = 0;
-        } else if (c == '"' || c == '\'') {
-          quote = c;
-        } else if (c == '>') {
-          end = j;
-          break;
-        }
-      }
-      if (end != std::string::npos && text_[end - 1] != '/' && ++depth > max_depth) {
-        return line_at(i);
-      }
+      end = tag_end(i);
+      if (end != std::string::npos) stop = on_tag(i, end);
     }
-    if (end == std::string::npos) return 0;
+    if (stop || end == std::string::npos) return;
     i = text_.find('<', end + 1);
   }
-  return 0;
+}
+
+std::size_t UrdfText::line_deeper_than(std::size_t max_depth) const {
+  std::size_t depth = 0;
+  std::size_t found = 0;
+  scan_tags(
+      [&](std::size_t start, std::size_t end) {
+        if (text_[end - 1] == '/' || ++depth <= max_depth) return false;
+        found = line_at(start);
+        return true;
+      },
+      [&] {
+        if (depth > 0) --depth;
+        return false;
+      });
+  return found;
+}
+
+std::optional<UrdfAttribute> UrdfText::attribute_with_percent() const {
+  std::optional<UrdfAttribute> found;
+  const auto name_end = [&](std::size_t from, std::size_t end) {
+    while (from < end && !is_space(text_[from]) && text_[from] != '=' && text_[from] != '/' &&
+           text_[from] != '>')
+      ++from;
+    return from;
+  };
+  scan_tags(
+      [&](std::size_t start, std::size_t end) {
+        const std::size_t element_end = name_end(start + 1, end);
+        std::size_t i = element_end;
+        while (i < end) {
+          while (i < end && (is_space(text_[i]) || text_[i] == '/'))
+            ++i;
+          const std::size_t attribute_end = name_end(i, end);
+          const std::size_t equals = text_.find('=', attribute_end);
+          if (attribute_end == i || equals == std::string::npos || equals >= end) return false;
+          std::size_t open = equals + 1;
+          while (open < end && is_space(text_[open]))
+            ++open;
+          if (open >= end || (text_[open] != '"' && text_[open] != '\'')) return false;
+          const std::size_t close = text_.find(text_[open], open + 1);
+          if (close == std::string::npos || close > end) return false;
+          const std::string attribute = text_.substr(i, attribute_end - i);
+          const std::string value = text_.substr(open + 1, close - open - 1);
+          if (value.find('%') != std::string::npos && attribute != "filename") {
+            found = UrdfAttribute{line_at(open), text_.substr(start + 1, element_end - start - 1),
+                                  attribute, value};
+            return true;
+          }
+          i = close + 1;
+        }
+        return false;
+      },
+      [] { return false; });
+  return found;
 }
 
 std::size_t UrdfText::element_start(std::string_view kind, std::string_view name) const {

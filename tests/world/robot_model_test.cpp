@@ -177,7 +177,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadUrdf{"negative_mass.urdf", ":12: link 'arm_l1': mass -2 must be a finite number"},
         BadUrdf{"negative_inertia.urdf", ":12: link 'arm_l1': inertia iyy -1 must be a finite"},
         BadUrdf{"nan_limit.urdf",
-                ":12: does not parse as URDF: lower value (nan) is not a valid float"}),
+                ":12: does not parse as URDF: lower value (nan) is not a valid float"},
+        // Found by scripts/mutation-check.py: urdfdom hands the text of a number it cannot
+        // parse to printf as the format, so "%n" aborted the program (glibc: "%n in writable
+        // segment detected") and "%s" read stray memory.
+        BadUrdf{"percent_mass.urdf",
+                ":12: <mass> value=\"%s%s%n\": a '%' is refused in a URDF attribute"},
+        BadUrdf{"percent_box.urdf",
+                ":31: <box> size=\"0.04 %n 0.03\": a '%' is refused in a URDF attribute"}),
     [](const auto& info) {
       std::string name = info.param.file;
       return name.substr(0, name.find('.'));
@@ -213,6 +220,24 @@ TEST(RobotModel, DeepNestingIsRefusedBeforeTheXmlParserRecurses) {
   EXPECT_THAT([&] { RobotModel::load(file); },
               ThrowsMessage<WorldError>(
                   HasSubstr(file.string() + ":4: elements nest deeper than 100 levels")));
+}
+
+TEST(RobotModel, APercentInACommentOrAMeshFileNameIsNotRefusedForIt) {
+  // A URI may be percent-encoded, and urdfdom never formats a file name; comments are not
+  // attributes, and a quoted '>' does not end the tag.
+  const auto file = write_temp("percent_ok.urdf", R"(<?xml version="1.0"?>
+<!-- 100% of the links: <link name="%n"/> -->
+<robot name="r" x='a>b'>
+  <link name="hand"><collision><geometry><mesh filename="package://hand%20x.stl"/></geometry>
+  </collision></link>
+</robot>
+)");
+  try {
+    RobotModel::load(file);
+    FAIL() << "loaded";
+  } catch (const WorldError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("mesh 'package://hand%20x.stl'")) << e.what();
+  }
 }
 
 TEST(RobotModel, MissingLinkErrorSaysWhichJointNamesIt) {
