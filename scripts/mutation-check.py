@@ -13,7 +13,8 @@ call:
     scenario as given on the command line or the URDF it names;
   * no sanitizer report, no C++ exception text (`std::`, `what()`, `terminate called`), no
     `pabt: error:` (the last-resort handler for an exception no loader turned into a message);
-  * no call slower than its timeout (a hang).
+  * no call over its CPU-time bound (a hang: 10 s for validate, 120 s for a run of 20 simulated
+    seconds), nor over 10 times that in wall time.
 
 Everything is drawn from --seed: the same seed, inputs and program give the same cases (the
 report lists them in case order whatever --jobs). Standard library only.
@@ -27,10 +28,13 @@ import json
 import os
 import random
 import re
+import resource
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -593,7 +597,8 @@ class Call:
     argv: list
     returncode: int  # negative: killed by that signal; None: timed out
     stderr: str
-    seconds: float
+    seconds: float  # wall
+    cpu: float = 0.0  # user + system
 
 
 SANITIZER = re.compile(r"AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer|"
@@ -606,7 +611,7 @@ def judge(call, files, allowed_codes):
     `files` are the names a message may start with (the scenario as given, the URDF)."""
     found = []
     if call.returncode is None:
-        return [("hang", f"no exit within {call.seconds:.0f} s")]
+        return [("hang", f"stopped after {call.cpu:.1f} s of CPU, {call.seconds:.0f} s of wall time")]
     if call.returncode < 0:
         found.append(("signal", f"killed by signal {-call.returncode}"))
     elif call.returncode not in allowed_codes:
@@ -628,16 +633,36 @@ def judge(call, files, allowed_codes):
     return found
 
 
-def run(argv, timeout, env):
+def run(argv, cpu_limit, env):
+    """Runs one call. The bound of a hang is CPU time (RLIMIT_CPU, so a machine shared with
+    other builds does not turn a slow call into a hang), with a wall bound of 10 times that
+    for a call that blocks without computing."""
+
+    def limit_cpu():
+        resource.setrlimit(resource.RLIMIT_CPU, (int(cpu_limit), int(cpu_limit) + 2))
+
     start = time.monotonic()
-    try:
-        p = subprocess.run(argv, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                           stderr=subprocess.PIPE, timeout=timeout, env=env,
-                           start_new_session=True)
-        code, err = p.returncode, p.stderr.decode("utf-8", "replace")
-    except subprocess.TimeoutExpired as e:
-        code, err = None, (e.stderr or b"").decode("utf-8", "replace")
-    return Call(argv, code, err, time.monotonic() - start)
+    p = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                         stderr=subprocess.PIPE, env=env, start_new_session=True,
+                         preexec_fn=limit_cpu)
+    walled = []
+
+    def kill():
+        walled.append(True)
+        os.killpg(p.pid, signal.SIGKILL)
+
+    timer = threading.Timer(10 * cpu_limit, kill)
+    timer.start()
+    err = p.stderr.read().decode("utf-8", "replace")
+    _, status, usage = os.wait4(p.pid, 0)
+    timer.cancel()
+    p.returncode = code = os.waitstatus_to_exitcode(status)
+    p.stderr.close()
+    cpu = usage.ru_utime + usage.ru_stime
+    # SIGXCPU comes from the soft limit only; SIGKILL from the hard one or the wall bound.
+    if walled or code == -signal.SIGXCPU or (code == -signal.SIGKILL and cpu >= cpu_limit):
+        code = None
+    return Call(argv, code, err, time.monotonic() - start, cpu)
 
 
 # --------------------------------------------------------------------------------------------
@@ -743,6 +768,7 @@ def self_test():
          ["signal", "exception-text"]),
         (Call(["pabt"], 1, "", 0.1), ["exit-code"]),
         (Call(["pabt"], None, "", 10), ["hang"]),
+        (run([sys.executable, "-c", "while True: pass"], 1, dict(os.environ)), ["hang"]),
         (Call(["pabt"], 2, "scene: robot.arm_start: 6 values given\n", 0.1), ["unlocated"]),
         (Call(["pabt"], 2, "pabt: error: std::bad_alloc\n", 0.1),
          ["exception-text", "unlocated", "unlocated"]),
@@ -836,8 +862,9 @@ def main():
     ap.add_argument("--run-sample", type=float, default=1.0,
                     help="fraction of accepted files also given to pabt run (0 .. 1)")
     ap.add_argument("--max-sim-time", type=float, default=20)
-    ap.add_argument("--validate-timeout", type=float, default=10)
-    ap.add_argument("--run-timeout", type=float, default=120)
+    ap.add_argument("--validate-timeout", type=float, default=10,
+                    help="CPU seconds a validate call may take (a hang past them; wall: 10 times)")
+    ap.add_argument("--run-timeout", type=float, default=120, help="the same for a run call")
     ap.add_argument("-j", "--jobs", type=int, default=2)
     ap.add_argument("--work", help="folder for the cases (default: a temporary one, removed); "
                     "a case with a finding is kept there")
