@@ -887,7 +887,8 @@ def main():
     env = dict(os.environ)
     lsan = source / "fuzz" / "lsan.supp"
     env.setdefault("ASAN_OPTIONS", "detect_leaks=1:abort_on_error=1:halt_on_error=1")
-    env.setdefault("LSAN_OPTIONS", f"suppressions={lsan}")
+    # print_suppressions=0: the statistics of a suppressed leak (urdfdom's cycle) are not a report.
+    env.setdefault("LSAN_OPTIONS", f"suppressions={lsan}:print_suppressions=0")
     env.setdefault("UBSAN_OPTIONS", "print_stacktrace=1:halt_on_error=1")
     # The self-collision cache of a thousand mutated robots belongs to the run, not to $HOME.
     env.setdefault("PABT_CACHE_DIR", str(opts.work / "cache"))
