@@ -117,6 +117,10 @@ expect_run(2 ARGS validate ${DATA}/fault_unknown_template.yaml
            ERR_MATCH "fault_unknown_template.yaml:11:[0-9]+: action: unknown action 'Grasp'.*the actions are MoveTo, Pick")
 expect_run(2 ARGS validate ${DATA}/urdf_nan_size.yaml
            ERR_MATCH "urdf_nan_size.yaml:3:9: robot URDF 'nan_box.urdf': [^ ]*nan_box.urdf:30: does not parse as URDF: Unable to parse component \\[nan\\]")
+# A printf format in a URDF number: urdfdom handed it to printf as the format, which aborted
+# the program (exit 134, found by scripts/mutation-check.py).
+expect_run(2 ARGS validate ${DATA}/urdf_percent_mass.yaml
+           ERR_MATCH "urdf_percent_mass.yaml:3:9: robot URDF '[^']*percent_mass.urdf': [^ ]*percent_mass.urdf:12: <mass> value=\"%s%s%n\": a '%' is refused")
 # Joints and arm groups the URDF contradicts: the scenario's entry, the URDF's file and line.
 expect_run(2 ARGS validate ${DATA}/held_joint_out_of_limits.yaml
            ERR_MATCH "held_joint_out_of_limits.yaml:4:28: robot.joints.head_pan_joint: [^ ]*torso_head_arm.urdf:42: joint 'head_pan_joint': position 2 is outside its limits \\[-1.5, 1.5\\]")
