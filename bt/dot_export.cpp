@@ -172,7 +172,9 @@ class DotWriter {
         options_(options),
         children_(nodes.size()),
         newest_(nodes.size(), false),
-        leads_to_newest_(nodes.size(), false) {
+        leads_to_newest_(nodes.size(), false),
+        subtree_size_(nodes.size(), 1),
+        settled_(nodes.size(), true) {
     std::unordered_map<NodeId, std::size_t> index;
     for (std::size_t i = 0; i < nodes.size(); ++i)
       index.emplace(nodes[i].id, i);
@@ -196,12 +198,20 @@ class DotWriter {
           leads_to_newest_[a] = true;
       }
     }
+    // Children come after their parents: one pass backwards sums the subtrees.
+    for (std::size_t i = nodes.size(); i-- > 0;) {
+      if (never_folded(i)) settled_[i] = false;
+      if (parent_[i] == kNone) continue;
+      subtree_size_[parent_[i]] += subtree_size_[i];
+      if (!settled_[i]) settled_[parent_[i]] = false;
+    }
   }
 
   bool any_newest() const {
     return std::find(newest_.begin(), newest_.end(), true) != newest_.end();
   }
   bool any_folded() const { return any_folded_; }
+  bool any_finished_folded() const { return any_finished_folded_; }
 
   void write_all() {
     for (std::size_t r : roots_)
@@ -217,6 +227,13 @@ class DotWriter {
     const DotNode& n = nodes_[i];
     return n.status == Status::Running || n.status == Status::Failure ||
            options_.keep.count(n.id) != 0 || leads_to_newest_[i];
+  }
+
+  // A finished subtree drawn as one box (DotOptions::fold_finished).
+  bool folds_finished(std::size_t i) const {
+    const DotNode& n = nodes_[i];
+    return options_.fold_finished && parent_[i] != kNone && subtree_size_[i] > 1 && settled_[i] &&
+           !newest_[i] && (n.status == Status::Success || options_.succeeded.count(n.id) != 0);
   }
 
   std::vector<Shown> shown_children(std::size_t i) const {
@@ -252,6 +269,10 @@ class DotWriter {
   }
 
   void write(std::size_t i) {
+    if (folds_finished(i)) {
+      write_finished(i);
+      return;
+    }
     const DotNode& n = nodes_[i];
     const bool is_new = newest_[i];
     out_ << "  n" << n.id << " [label=\"" << escape(dot_caption(n));
@@ -316,13 +337,45 @@ class DotWriter {
     out_ << ", tooltip=\"" << listed << "\"];\n";
   }
 
+  // The nodes of the subtree at `i`, parents first.
+  void collect(std::size_t i, std::vector<std::size_t>& out) const {
+    out.push_back(i);
+    for (std::size_t c : children_[i])
+      collect(c, out);
+  }
+
+  void write_finished(std::size_t i) {
+    any_finished_folded_ = true;
+    const DotNode& n = nodes_[i];
+    const std::string name = is_default_name(n.name) || category_of(n.kind) != NodeCategory::Control
+                                 ? dot_caption(n)
+                                 : shortened(n.name, kMaxCaptionChars);
+    std::vector<std::size_t> members;
+    collect(i, members);
+    std::string listed = "finished, folded:";
+    for (std::size_t k = 0; k < members.size() && k < kMaxListed; ++k) {
+      const DotNode& c = nodes_[members[k]];
+      listed += "\\n" + escape(fold_entry(c)) + " #" + std::to_string(c.id);
+      if (c.status != Status::Idle) listed += " " + std::string(to_string(c.status));
+    }
+    if (members.size() > kMaxListed)
+      listed += "\\nand " + std::to_string(members.size() - kMaxListed) + " more";
+    out_ << "  n" << n.id << " [label=\"✓ " << escape(name) << " — " << members.size() << " nodes";
+    if (options_.show_ids) out_ << "\\n#" << n.id;
+    out_ << "\", shape=box, style=\"filled,rounded\", fillcolor=\""
+         << status_fill_colour(Status::Success) << "\", tooltip=\"" << listed << "\"];\n";
+  }
+
   const std::vector<DotNode>& nodes_;
   std::ostream& out_;
   const DotOptions& options_;
   std::vector<std::vector<std::size_t>> children_;
   std::vector<std::size_t> parent_, roots_;
   std::vector<bool> newest_, leads_to_newest_;
+  std::vector<std::size_t> subtree_size_;
+  std::vector<bool> settled_;  // no node of the subtree runs, fails or is kept
   bool any_folded_ = false;
+  bool any_finished_folded_ = false;
 };
 
 }  // namespace
@@ -364,6 +417,12 @@ void write_dot(const std::vector<DotNode>& nodes, std::ostream& out, const DotOp
       out << "    legend_folded [label=\"… N more: children folded (the tooltip lists them)\", "
              "style=\"filled,dashed\", fillcolor=\""
           << kFoldFill << "\", fontcolor=\"#555555\"];\n";
+    }
+    if (writer.any_finished_folded()) {
+      chain.push_back("legend_finished");
+      out << "    legend_finished [label=\"✓ A — N nodes: a finished subtree folded (the tooltip "
+             "lists it)\", style=\"filled,rounded\", fillcolor=\""
+          << status_fill_colour(Status::Success) << "\"];\n";
     }
     chain.push_back("legend_notation");
     out << "    legend_notation [shape=plaintext, style=\"\", label=\"→ Sequence   ? Fallback   "

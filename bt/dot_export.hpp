@@ -44,6 +44,18 @@ struct DotOptions {
   /// node that runs or fails while a version of the tree is shown, since one drawing serves
   /// many ticks).
   std::set<NodeId> keep = {};
+  /// Folding of finished subtrees: a subtree whose root SUCCEEDED (its status, or listed in
+  /// `succeeded`) and none of whose nodes is RUNNING, FAILURE or in `keep`, which is not the
+  /// newest subtree, does not lie in it and does not lead to it, is drawn as one box
+  /// "✓ NAME — N nodes" filled as a success, its tooltip listing the nodes. Nodes under such a
+  /// root left IDLE are alternatives it did not need (a PPA fallback whose condition holds
+  /// ticks nothing else). The tree's root and single nodes are never folded this way. Off here,
+  /// so that snapshots show every node; `pabt dot` and the replay page turn it on.
+  bool fold_finished = false;
+  /// Nodes counted as SUCCEEDED for `fold_finished` besides those whose status is SUCCESS (the
+  /// replay page draws every node IDLE and passes those that succeeded at every tick the
+  /// drawing serves).
+  std::set<NodeId> succeeded = {};
 };
 
 /// One node as the DOT writer sees it: what a `Tree` holds, or what a trace's `tree` line
@@ -69,7 +81,8 @@ std::vector<DotNode> dot_nodes(const Tree& tree);
 /// except the PPA fallback's, which is its first child. Children are drawn in tick order; each
 /// node is filled with the colour of its last status (`status_fill_colour`). DOT node names
 /// are the stable ids (`n12`), so two snapshots of one growing tree line up; a fold box is
-/// `fold<parent>_<index of its first child>`. `dot -Tsvg` renders the output.
+/// `fold<parent>_<index of its first child>`; a folded finished subtree keeps its root's name. `dot
+/// -Tsvg` renders the output.
 void write_dot(const Tree& tree, std::ostream& out, const DotOptions& options = {});
 std::string to_dot(const Tree& tree, const DotOptions& options = {});
 /// The same from a node list (parents before children, children in tick order).

@@ -91,7 +91,7 @@ pabt_embed_files(${PABT_REPLAY_ASSETS} pabt::executive::replay
   ${CMAKE_CURRENT_SOURCE_DIR}/replay/page.html.in kPageTemplate
   ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.css kReplayCss
   ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.js kReplayJs)
-add_library(pabt_replay replay/replay_page.cpp ${PABT_REPLAY_ASSETS})
+add_library(pabt_replay replay/replay_page.cpp replay/page_meshes.cpp ${PABT_REPLAY_ASSETS})
 target_include_directories(pabt_replay PUBLIC ${PABT_SOURCE_ROOT})
 target_link_libraries(pabt_replay PRIVATE pabt_executive nlohmann_json::nlohmann_json pabt_options)
 target_compile_features(pabt_replay PUBLIC cxx_std_20)

@@ -1,7 +1,7 @@
 # world/: the simulated world the executive acts in, pabt::world. Bullet, FCL, urdfdom, Assimp, Eigen
 # and the standard library only (docs/architecture.md); the heavy headers stay inside the .cpp
 # files that need them (Bullet: physics_world.cpp, FCL: collision_scene.cpp, fcl_geometry.*
-# and self_collision_matrix.cpp, urdfdom: robot_model.cpp, Assimp: mesh_loader.cpp).
+# and self_collision_matrix.cpp, urdfdom: urdf_parse.cpp, Assimp: mesh_loader.cpp).
 add_library(pabt_world
   base_path_follower.cpp
   collision_scene.cpp
@@ -13,6 +13,7 @@ add_library(pabt_world
   joint_path_follower.cpp
   kinematics.cpp
   link_mesh_reader.cpp
+  link_visuals.cpp
   mesh_loader.cpp
   mover_path.cpp
   package_resolver.cpp
@@ -27,6 +28,7 @@ add_library(pabt_world
   simulation.cpp
   simulation_control.cpp
   simulation_events.cpp
+  urdf_parse.cpp
   urdf_text.cpp
 )
 target_include_directories(pabt_world PUBLIC $<BUILD_INTERFACE:${PABT_SOURCE_ROOT}>)
@@ -35,4 +37,4 @@ target_link_libraries(pabt_world
   PRIVATE pabt::wrapped_bullet fcl urdfdom::urdfdom_model assimp::assimp $<BUILD_INTERFACE:pabt_options>)
 target_compile_features(pabt_world PUBLIC cxx_std_20)
 pabt_export_library(pabt_world NAME world COMPONENT world)
-pabt_install_headers(world EXCLUDE fcl_geometry.hpp)
+pabt_install_headers(world EXCLUDE fcl_geometry.hpp urdf_parse.hpp)

@@ -29,10 +29,11 @@ LinkMeshReader::LinkMeshReader(std::filesystem::path urdf, std::string text,
     : urdf_(std::move(urdf)), text_(std::move(text)), resolver_(std::move(resolver)) {}
 
 std::string LinkMeshReader::mesh_position(std::string_view text, std::string_view link,
-                                          std::size_t collision) {
+                                          std::size_t collision, std::string_view element) {
+  const std::string tag = "<" + std::string(element);
   std::size_t at = find_link_tag(text, link);
   for (std::size_t k = 0; at != std::string_view::npos && k <= collision; ++k)
-    at = text.find("<collision", at + 1);
+    at = text.find(tag, at + 1);
   if (at != std::string_view::npos) at = text.find("<mesh", at);
   if (at == std::string_view::npos) return "1:1";
   const std::size_t line = 1 + std::count(text.begin(), text.begin() + at, '\n');

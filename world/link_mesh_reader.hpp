@@ -25,10 +25,11 @@ class LinkMeshReader {
   LinkCollision read(std::string_view link, std::size_t collision, const std::string& filename,
                      const Eigen::Vector3d& scale, const Eigen::Isometry3d& origin) const;
 
-  /// "LINE:COL" of the `<mesh` tag of that collision element in `text` (1-based); "1:1" when
-  /// the text does not show it plainly (the error still names the link).
+  /// "LINE:COL" of the `<mesh` tag of that collision element (or, with `element` "visual",
+  /// of that `<visual>` element) in `text` (1-based); "1:1" when the text does not show it
+  /// plainly (the error still names the link).
   static std::string mesh_position(std::string_view text, std::string_view link,
-                                   std::size_t collision);
+                                   std::size_t collision, std::string_view element = "collision");
 
  private:
   std::filesystem::path urdf_;

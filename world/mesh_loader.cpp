@@ -22,7 +22,7 @@ constexpr double kMinHullVolume = 1e-9;
 
 // `transform`: the node's frame in the mesh's frame.
 void add_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& transform,
-              const Eigen::Vector3d& scale, CollisionMesh& out) {
+              const Eigen::Vector3d& scale, TriangleMesh& out) {
   for (unsigned m = 0; m < node.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
     const int first = static_cast<int>(out.vertices.size());
@@ -102,8 +102,7 @@ bool hull_is_faithful(const CollisionMesh& mesh) {
   return !mesh.closed || mesh.hull_volume <= (1.0 + kMaxHullExcess) * mesh.volume;
 }
 
-std::shared_ptr<const CollisionMesh> load_collision_mesh(const std::filesystem::path& file,
-                                                         const Eigen::Vector3d& scale) {
+TriangleMesh load_triangle_mesh(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw WorldError("mesh file not found");
   if (!std::filesystem::is_regular_file(file, ec)) throw WorldError("the mesh is not a file");
@@ -114,12 +113,21 @@ std::shared_ptr<const CollisionMesh> load_collision_mesh(const std::filesystem::
                                            aiProcess_SortByPType);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
     throw WorldError(std::string("cannot read the mesh: ") + importer.GetErrorString());
-  auto mesh = std::make_shared<CollisionMesh>();
-  mesh->source = file;
+  TriangleMesh mesh;
   // The root node's transform is Assimp's turn from a file's up axis to Y-up; a URDF's mesh
   // is in the link's frame as written (Z-up), as ROS's geometric_shapes and RViz read it.
-  add_node(*scene, *scene->mRootNode, aiMatrix4x4(), scale, *mesh);
-  if (mesh->triangles.empty()) throw WorldError("the mesh has no triangles");
+  add_node(*scene, *scene->mRootNode, aiMatrix4x4(), scale, mesh);
+  if (mesh.triangles.empty()) throw WorldError("the mesh has no triangles");
+  return mesh;
+}
+
+std::shared_ptr<const CollisionMesh> load_collision_mesh(const std::filesystem::path& file,
+                                                         const Eigen::Vector3d& scale) {
+  TriangleMesh read = load_triangle_mesh(file, scale);
+  auto mesh = std::make_shared<CollisionMesh>();
+  mesh->source = file;
+  mesh->vertices = std::move(read.vertices);
+  mesh->triangles = std::move(read.triangles);
   mesh->min = mesh->max = mesh->vertices.front();
   for (const Eigen::Vector3d& v : mesh->vertices) {
     mesh->min = mesh->min.cwiseMin(v);

@@ -51,7 +51,19 @@ inline constexpr double kMaxHullExcess = 0.1;
 /// concavity is free.
 bool hull_is_faithful(const CollisionMesh& mesh);
 
-/// Reads `file` and multiplies every vertex by `scale` (per axis). Throws `WorldError` with a
+/// A mesh file's triangles, scaled, in the frame of the URDF element that names it.
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+/// Reads `file` through Assimp (every node of its scene, in the file's own frame: Z up, as a
+/// URDF reads it) and multiplies every vertex by `scale` (per axis). Throws `WorldError` with
+/// a message that does not name the file when the file is missing, empty or unreadable,
+/// Assimp cannot import it, or it holds no triangles. Visual meshes are read with this alone.
+TriangleMesh load_triangle_mesh(const std::filesystem::path& file, const Eigen::Vector3d& scale);
+
+/// `load_triangle_mesh`, with the hull and the rule on top. Throws `WorldError` with a
 /// message that does not name the file (the caller says where it was asked for) when the file
 /// is missing or unreadable, Assimp cannot import it, it holds no triangles, or its hull has
 /// no volume (a flat mesh cannot be a solid link).

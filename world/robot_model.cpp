@@ -3,17 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <mutex>
 #include <set>
 #include <sstream>
-
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include "world/link_mesh_reader.hpp"
 #include "world/mesh_loader.hpp"
 #include "world/pose.hpp"
 #include "world/robot_model_builder.hpp"
+#include "world/urdf_parse.hpp"
 #include "world/urdf_text.hpp"
 #include "world/world_error.hpp"
 
@@ -40,35 +37,6 @@ std::size_t line_in_errors(const UrdfText& text, const std::string& errors) {
   return 0;
 }
 
-// urdfdom reports why a file does not parse only through console_bridge; collect the errors
-// so that the exception can say it (instead of a bare "parse failed" and a line on stderr).
-class ErrorCollector final : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
-    if (!errors.empty()) errors += "; ";
-    errors += text;
-  }
-  std::string errors;
-};
-
-urdf::ModelInterfaceSharedPtr parse(const std::string& xml, std::string& errors) {
-  // console_bridge's handler is process-wide.
-  static std::mutex mutex;
-  const std::lock_guard lock(mutex);
-  ErrorCollector collector;
-  console_bridge::useOutputHandler(&collector);
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    collector.errors += e.what();
-  }
-  console_bridge::restorePreviousOutputHandler();
-  errors = std::move(collector.errors);
-  return model;
-}
-
 }  // namespace
 
 RobotModel RobotModel::load(const std::filesystem::path& urdf, const RobotOptions& options) {
@@ -81,7 +49,7 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf, const RobotOption
     throw WorldError(urdf.string() + ":" + std::to_string(line) + ": elements nest deeper than " +
                      std::to_string(kMaxUrdfDepth) + " levels (a URDF needs five)");
   std::string errors;
-  const urdf::ModelInterfaceSharedPtr model = parse(text.text(), errors);
+  const urdf::ModelInterfaceSharedPtr model = parse_urdf(text.text(), errors);
   // urdfdom returns a model even when it logged errors: it drops a collision whose geometry
   // does not parse (a NaN size) and goes on, so the error surfaced later as "a gripper needs
   // collision geometry". Any error it reports refuses the file.

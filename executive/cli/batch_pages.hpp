@@ -1,7 +1,9 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <string>
 
 #include "executive/batch/result_line.hpp"
 #include "executive/replay/replay_page.hpp"
@@ -28,7 +30,11 @@ class FailedRunPages {
   std::size_t pages() const { return pages_; }
 
  private:
+  // The robot's visuals of a scenario file, loaded once per file (unset: none to draw).
+  std::optional<world::RobotVisuals> visuals_of(const std::string& file);
+
   std::filesystem::path dir_;
+  std::map<std::string, std::optional<world::RobotVisuals>> visuals_;
   std::optional<executive::replay::ThreeJs> three_;
   std::size_t pages_ = 0;
 };

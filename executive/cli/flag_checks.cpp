@@ -65,6 +65,13 @@ void add_max_children_option(CLI::App& cmd, std::size_t& max_children) {
       ->default_str(std::to_string(max_children));
 }
 
+void add_fold_finished_option(CLI::App& cmd, bool& fold_finished) {
+  cmd.add_flag_callback(
+      "--no-fold-finished", [&fold_finished] { fold_finished = false; },
+      "Draw every node of a finished subtree (by default a subtree whose root succeeded and none "
+      "of whose nodes runs or failed is one box '✓ NAME — N nodes')");
+}
+
 CLI::Validator seed_value() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

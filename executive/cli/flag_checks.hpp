@@ -31,6 +31,9 @@ CLI::Validator integer_in(std::int64_t min, std::int64_t max);
 /// `--max-children N`: how wide a node of a drawn tree may be before its children are folded
 /// (bt::DotOptions::max_children; 0: never), an integer in [0, 100000].
 void add_max_children_option(CLI::App& cmd, std::size_t& max_children);
+/// `--no-fold-finished`: draw finished subtrees node by node (bt::DotOptions::fold_finished,
+/// on by default in `pabt dot` and on the replay page), which sets `fold_finished` false.
+void add_fold_finished_option(CLI::App& cmd, bool& fold_finished);
 
 /// A seed: a decimal integer in [0, 2^64 - 1].
 CLI::Validator seed_value();

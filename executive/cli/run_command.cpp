@@ -24,6 +24,7 @@ struct RunArgs {
   bool svg = false;
   bool quiet = false;
   bool without_disturbances = false;
+  bool fold_finished = true;
   std::string executive = "pabt";
   std::string heuristic = "add";
   double weight = 1.0;
@@ -82,8 +83,13 @@ int run(const RunArgs& a) {
     std::cout << "  report: " << a.report << "\n";
   }
   if (three) {
-    print_page_written(a.html, executive::replay::write_replay_page(page_trace, a.html, *three),
-                       std::cout);
+    executive::replay::PageOptions page;
+    page.fold_finished = a.fold_finished;
+    std::string note;
+    page.visuals = executive::replay::load_page_visuals(scenario.world.robot, note);
+    if (!page.visuals) std::cerr << "pabt run: the page draws no visuals: " << note << "\n";
+    print_page_written(
+        a.html, executive::replay::write_replay_page(page_trace, a.html, *three, page), std::cout);
     if (a.trace.empty()) std::filesystem::remove(page_trace);
   }
   return report.outcome == executive::Outcome::GoalReached ? kExitOk : kExitNotReached;
@@ -104,6 +110,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--html", args->html,
                   "Write the replay page: the world and the tree over time, one HTML file that "
                   "opens offline (three.js from libjs-three, the trees rendered by Graphviz)");
+  add_fold_finished_option(*cmd, args->fold_finished);
   cmd->add_option("--trace-poses-hz", args->trace_poses_hz,
                   "World-state samples per simulated second in the trace, besides those at "
                   "every action start/end, halt, event and fault (0: only those)")

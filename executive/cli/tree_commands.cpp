@@ -34,17 +34,22 @@ void add_tree_commands(CLI::App& app, int& exit_code) {
   auto dot_file = std::make_shared<std::string>();
   auto initial = std::make_shared<bool>(false);
   auto max_children = std::make_shared<std::size_t>(bt::kDefaultMaxDotChildren);
+  auto fold_finished = std::make_shared<bool>(true);
   CLI::App* dot = app.add_subcommand("dot", "Run a scenario and write its final tree as DOT");
   dot->add_option("FILE", *dot_file, "Scenario file")->required();
   dot->add_flag("--initial", *initial, "Write the initial tree instead (nothing is run)");
   add_max_children_option(*dot, *max_children);
+  add_fold_finished_option(*dot, *fold_finished);
   dot->footer("Render with: pabt dot FILE | dot -Tsvg -o tree.svg");
-  dot->callback([dot_file, initial, max_children, &exit_code] {
+  dot->callback([dot_file, initial, max_children, fold_finished, &exit_code] {
     exit_code = guarded([&] {
       return with_tree(*dot_file, *initial, [&](const bt::Tree& t, const std::string& name) {
-        bt::write_dot(
-            t, std::cout,
-            {.graph_name = name, .title = name, .show_ids = true, .max_children = *max_children});
+        bt::write_dot(t, std::cout,
+                      {.graph_name = name,
+                       .title = name,
+                       .show_ids = true,
+                       .max_children = *max_children,
+                       .fold_finished = *fold_finished});
       });
     });
   });

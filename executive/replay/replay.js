@@ -220,11 +220,47 @@
   scene.objects.forEach(function (o) { objectLabels[o.name] = addLabel(o.name, '#222'); });
   var moverLabels = scene.movers.map(function (m) { return addLabel(m.name, '#a11'); });
 
+  // The visual meshes, each once (page_meshes.hpp): positions quantised to 16 bits over the
+  // mesh's box, indices 16 or 32 bits, both base64.
+  function bytesOf(b64) {
+    var text = atob(b64), bytes = new Uint8Array(text.length);
+    for (var i = 0; i < text.length; ++i) bytes[i] = text.charCodeAt(i);
+    return bytes.buffer;
+  }
+  var meshGeometries = (DATA.meshes || []).map(function (m) {
+    var q = new Uint16Array(bytesOf(m.positions)), p = new Float32Array(q.length);
+    for (var i = 0; i < q.length; ++i) p[i] = m.min[i % 3] + m.step[i % 3] * q[i];
+    var idx = m.index_bytes === 4 ? new Uint32Array(bytesOf(m.indices))
+                                  : new Uint16Array(bytesOf(m.indices));
+    var g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(p, 3));
+    g.setIndex(new THREE.BufferAttribute(idx, 1));
+    g.computeVertexNormals();
+    return g;
+  });
   var robotMaterial = material(0x8e9aaf), tcpMaterial = material(0x34495e);
+  var meshMaterials = {};  // by colour: a published robot has a handful
+  function visualMaterial(v, fallback) {
+    var c = v.color, key = c ? c.join(',') : (fallback === tcpMaterial ? 'tcp' : 'robot');
+    if (!meshMaterials[key]) {
+      var m = new THREE.MeshPhongMaterial({ color: c ? colour(c) : fallback.color,
+                                            flatShading: true, shininess: 20 });
+      if (c && c[3] < 1) { m.transparent = true; m.opacity = c[3]; }
+      meshMaterials[key] = m;
+    }
+    return meshMaterials[key];
+  }
+  // A link is drawn from its URDF <visual> geometry when the page has it, else from its
+  // collision shapes.
   var links = scene.robot.links.map(function (l) {
-    var g = new THREE.Group();
-    l.collisions.forEach(function (c) {
-      var mesh = shapeMesh(c.shape, l.arm ? tcpMaterial : robotMaterial);
+    var g = new THREE.Group(), fallback = l.arm ? tcpMaterial : robotMaterial;
+    (l.visuals || l.collisions).forEach(function (c) {
+      var mesh;
+      if (c.shape.type === 'mesh') {
+        mesh = new THREE.Mesh(meshGeometries[c.shape.mesh], visualMaterial(c, fallback));
+      } else {
+        mesh = shapeMesh(c.shape, c.color ? material(c.color, c.color[3]) : fallback);
+      }
       setPose(mesh, c.origin);
       g.add(mesh);
     });

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -16,6 +17,7 @@
 #include "bt/dot_export.hpp"
 #include "bt/xml_escape.hpp"
 #include "executive/dot_snapshots.hpp"
+#include "executive/replay/page_meshes.hpp"
 
 namespace pabt::executive::replay {
 
@@ -44,6 +46,16 @@ struct TreeVersion {
   std::string label;                   // what made it: "expansion of holding(arm, cube)"
   bt::NodeId newest = bt::kNoNode;     // the subtree the last expansion grew
   std::set<bt::NodeId> ran_or_failed;  // never folded: RUNNING or FAILURE at a tick shown
+  // SUCCESS at every tick of this version (unset before its first tick): the roots a drawing
+  // may fold as finished.
+  std::optional<std::set<bt::NodeId>> succeeded;
+};
+
+// What a drawing must leave unfolded, and may fold as finished, over every tick it serves: its
+// own version's and those of the versions without a drawing that show it.
+struct DrawingMarks {
+  std::set<bt::NodeId> keep;
+  std::set<bt::NodeId> succeeded;
 };
 
 // A trace's node table row [id, parent, kind, name(, label)] as the DOT writer takes it.
@@ -62,7 +74,8 @@ bt::DotNode dot_node(const Json& row) {
 
 // The DOT of one version, written by bt/dot_export.hpp as snapshots are, with every node IDLE
 // (white): the page fills nodes with their status at the tick shown.
-std::string version_dot(const TreeVersion& v, std::size_t index, std::size_t max_children) {
+std::string version_dot(const TreeVersion& v, std::size_t index, const DrawingMarks& marks,
+                        const PageOptions& options) {
   std::ostringstream o;
   bt::write_dot(v.nodes, o,
                 {.graph_name = "v" + std::to_string(index),
@@ -70,9 +83,40 @@ std::string version_dot(const TreeVersion& v, std::size_t index, std::size_t max
                  .show_ids = true,
                  .legend = false,
                  .newest_subtree = v.newest,
-                 .max_children = max_children,
-                 .keep = v.ran_or_failed});
+                 .max_children = options.max_tree_children,
+                 .keep = marks.keep,
+                 .fold_finished = options.fold_finished,
+                 .succeeded = marks.succeeded});
   return o.str();
+}
+
+// The marks of each drawn version: a drawing serves its own ticks and those of the versions
+// before it that have none (`versions_to_draw`).
+std::vector<DrawingMarks> drawing_marks(const std::vector<TreeVersion>& versions,
+                                        const std::vector<bool>& draw) {
+  std::vector<DrawingMarks> marks(versions.size());
+  std::optional<std::set<bt::NodeId>> succeeded;  // over the versions gathered so far
+  std::set<bt::NodeId> keep;
+  for (std::size_t i = 0; i < versions.size(); ++i) {
+    const TreeVersion& v = versions[i];
+    keep.insert(v.ran_or_failed.begin(), v.ran_or_failed.end());
+    if (v.succeeded) {
+      if (!succeeded) {
+        succeeded = *v.succeeded;
+      } else {
+        std::set<bt::NodeId> both;
+        std::set_intersection(succeeded->begin(), succeeded->end(), v.succeeded->begin(),
+                              v.succeeded->end(), std::inserter(both, both.end()));
+        succeeded = std::move(both);
+      }
+    }
+    if (!draw[i]) continue;
+    marks[i].keep = std::move(keep);
+    if (succeeded) marks[i].succeeded = std::move(*succeeded);
+    keep.clear();
+    succeeded.reset();
+  }
+  return marks;
 }
 
 // A temporary folder, removed with everything in it.
@@ -141,16 +185,18 @@ std::vector<bool> versions_to_draw(const std::vector<TreeVersion>& versions) {
 // One Graphviz run per drawn version (`dot` lays out one graph per output file); an empty
 // string for the others.
 std::vector<std::string> render_versions(const std::vector<TreeVersion>& versions,
-                                         const std::vector<bool>& draw, std::size_t max_children) {
+                                         const std::vector<bool>& draw,
+                                         const PageOptions& options) {
   std::vector<std::string> svgs(versions.size());
   if (versions.empty()) return svgs;
+  const std::vector<DrawingMarks> marks = drawing_marks(versions, draw);
   TempDir dir;
   for (std::size_t i = 0; i < versions.size(); ++i) {
     if (!draw[i]) continue;
     const std::filesystem::path dot = dir.path() / ("v" + std::to_string(i) + ".dot");
     {
       std::ofstream out(dot);
-      out << version_dot(versions[i], i, max_children);
+      out << version_dot(versions[i], i, marks[i], options);
       if (!out.flush()) throw std::runtime_error(dot.string() + ": cannot write");
     }
     if (!render_svg(dot)) throw std::runtime_error("Graphviz 'dot' could not render the trees");
@@ -374,12 +420,22 @@ std::string replay_page(std::istream& trace, const std::string& trace_name, cons
         versions.push_back(std::move(v));
       } else if (type == "tick") {
         std::string statuses;
+        std::set<bt::NodeId> succeeded;
         for (const Json& n : j.at("nodes")) {
           if (!statuses.empty()) statuses.push_back(' ');
           const std::string status = n.at(1).get<std::string>();
           statuses += std::to_string(n.at(0).get<long>()) + status;
           if (!versions.empty() && (status == "R" || status == "F"))
             versions.back().ran_or_failed.insert(n.at(0).get<bt::NodeId>());
+          if (status == "S") succeeded.insert(n.at(0).get<bt::NodeId>());
+        }
+        if (!versions.empty()) {
+          std::optional<std::set<bt::NodeId>>& every = versions.back().succeeded;
+          if (!every) {
+            every = std::move(succeeded);
+          } else {
+            std::erase_if(*every, [&](bt::NodeId id) { return succeeded.count(id) == 0; });
+          }
         }
         ticks.push_back(
             Json::array({j.at("t"), static_cast<long>(versions.size()) - 1, std::move(statuses)}));
@@ -414,7 +470,24 @@ std::string replay_page(std::istream& trace, const std::string& trace_name, cons
     meta["t_end"] = last_t;
   }
   const std::vector<bool> draw = versions_to_draw(versions);
-  const std::vector<std::string> svgs = render_versions(versions, draw, options.max_tree_children);
+  const std::vector<std::string> svgs = render_versions(versions, draw, options);
+  Json meshes = Json::array();
+  std::vector<std::string> notes;
+  PageVisuals visuals;
+  if (options.visuals) {
+    notes = options.visuals->problems;
+    Json& robot = scene["robot"];
+    const std::string traced = robot.is_object() ? robot.value("name", std::string()) : "";
+    if (!robot.is_object() || !robot.contains("links")) {
+      notes.push_back(trace_name + ": the scene line has no robot links to draw visuals on");
+    } else if (traced != options.visuals->robot) {
+      notes.push_back(trace_name + ": the trace's robot is '" + traced + "', the visuals are of '" +
+                      options.visuals->robot + "': drawn from collision shapes");
+    } else {
+      visuals = add_visuals(robot, *options.visuals);
+      meshes = std::move(visuals.meshes);
+    }
+  }
   Json trees = Json::array();
   std::size_t shown = versions.size();  // the next drawn version, counting down
   std::vector<std::size_t> show(versions.size());
@@ -437,13 +510,17 @@ std::string replay_page(std::istream& trace, const std::string& trace_name, cons
     stats->tree_versions_drawn =
         static_cast<std::size_t>(std::count(draw.begin(), draw.end(), true));
     stats->timeline_entries = timeline.size();
+    stats->visual_links = visuals.links_drawn;
+    stats->meshes = meshes.size();
+    stats->mesh_triangles = visuals.triangles;
+    stats->notes = std::move(notes);
   }
   const std::string title = "pabt replay: " + meta["scenario"].get<std::string>();
   Json data{{"meta", std::move(meta)},         {"scene", std::move(scene)},
             {"nodes", std::move(node_table)},  {"poses", std::move(poses)},
             {"ticks", std::move(ticks)},       {"trees", std::move(trees)},
             {"timeline", std::move(timeline)}, {"routes", std::move(routes)},
-            {"fills", status_fills()}};
+            {"meshes", std::move(meshes)},     {"fills", status_fills()}};
   std::string page = fill_template(kPageTemplate, {{"TITLE", bt::xml_escape(title)},
                                                    {"REPLAY_CSS", std::string(kReplayCss)},
                                                    {"THREE_JS", three.three},
@@ -452,6 +529,16 @@ std::string replay_page(std::istream& trace, const std::string& trace_name, cons
                                                    {"REPLAY_JS", std::string(kReplayJs)}});
   if (stats != nullptr) stats->bytes = page.size();
   return page;
+}
+
+std::optional<world::RobotVisuals> load_page_visuals(const world::RobotSpec& robot,
+                                                     std::string& note) {
+  try {
+    return world::load_robot_visuals(robot.urdf, robot.packages);
+  } catch (const std::exception& e) {
+    note = e.what();
+    return std::nullopt;
+  }
 }
 
 PageStats write_replay_page(const std::filesystem::path& trace, const std::filesystem::path& page,

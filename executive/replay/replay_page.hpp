@@ -3,9 +3,12 @@
 #include <cstddef>
 #include <filesystem>
 #include <istream>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "bt/dot_export.hpp"
+#include "world/link_visuals.hpp"
 
 namespace pabt::executive::replay {
 
@@ -29,6 +32,12 @@ struct PageStats {
   std::size_t tree_versions = 0;
   std::size_t tree_versions_drawn = 0;  ///< with an SVG (all, unless they exceed the budget)
   std::size_t timeline_entries = 0;
+  std::size_t visual_links = 0;    ///< robot links drawn from their URDF `<visual>`
+  std::size_t meshes = 0;          ///< distinct visual meshes embedded
+  std::size_t mesh_triangles = 0;  ///< over those meshes, after the cap
+  /// What the page could not use, one line each (a visual that could not be read, visuals of
+  /// another robot than the trace's): the page draws collision shapes there instead.
+  std::vector<std::string> notes;
 };
 
 /// How a page is drawn.
@@ -36,7 +45,19 @@ struct PageOptions {
   /// The trees' folding of wide nodes (bt::DotOptions::max_children; 0: never fold). A node
   /// that runs or fails at any tick a drawing serves is never folded.
   std::size_t max_tree_children = bt::kDefaultMaxDotChildren;
+  /// Finished subtrees drawn as one box (bt::DotOptions::fold_finished): those whose root
+  /// succeeds at every tick a drawing serves and none of whose nodes runs or fails at one.
+  bool fold_finished = true;
+  /// The robot's visual geometry (`load_page_visuals`): each link the trace poses that has
+  /// `<visual>` elements is drawn from them, the others from their collision shapes. Unset:
+  /// collision shapes only (a trace does not hold visuals).
+  std::optional<world::RobotVisuals> visuals;
 };
+
+/// The visuals of the robot of a scenario (its URDF and `robot.packages`), for
+/// `PageOptions::visuals`; unset, with the reason in `note`, when the URDF cannot be read.
+std::optional<world::RobotVisuals> load_page_visuals(const world::RobotSpec& robot,
+                                                     std::string& note);
 
 /// The replay page of a trace (docs/trace-format.md) as one self-contained HTML document: the
 /// page template, stylesheet and script compiled in from executive/replay/, three.js inlined,
