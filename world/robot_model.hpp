@@ -24,7 +24,7 @@
 //   fixed joints separate from the root move rigidly with the base (`base_offset`).
 // * Collision geometry is boxes, cylinders (along their z axis), spheres and meshes (STL,
 //   COLLADA, OBJ; collided as their convex hulls, world/mesh_loader.hpp). Visual geometry is
-//   ignored.
+//   not read here: the replay page reads it with world/link_visuals.hpp.
 
 #include <cstddef>
 #include <filesystem>

@@ -36,7 +36,7 @@
   var STATUS_FILL = { S: DATA.fills.S, F: DATA.fills.F, R: DATA.fills.R };
   var IDLE_FILL = DATA.fills.idle;
   [['.lg-r', STATUS_FILL.R], ['.lg-s', STATUS_FILL.S], ['.lg-f', STATUS_FILL.F],
-   ['.lg-i', IDLE_FILL]].forEach(function (e) {
+   ['.lg-i', IDLE_FILL], ['.lg-done', STATUS_FILL.S]].forEach(function (e) {
     document.querySelector(e[0]).style.background = e[1];
   });
 

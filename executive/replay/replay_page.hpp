@@ -51,7 +51,7 @@ struct PageOptions {
   /// The robot's visual geometry (`load_page_visuals`): each link the trace poses that has
   /// `<visual>` elements is drawn from them, the others from their collision shapes. Unset:
   /// collision shapes only (a trace does not hold visuals).
-  std::optional<world::RobotVisuals> visuals;
+  std::optional<world::RobotVisuals> visuals = {};
 };
 
 /// The visuals of the robot of a scenario (its URDF and `robot.packages`), for

@@ -1,6 +1,8 @@
 // DOT and BehaviorTree.CPP XML export of a tree holding every node kind, after one tick (so the
 // DOT colours show statuses), against golden files in tests/bt/data/.
 
+#include <sstream>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -214,6 +216,93 @@ TEST(Export, DotNeverFoldsTheRunningChildKeptNodesOrThePathToTheNewestSubtree) {
     EXPECT_NE(node_line(dot, "n" + std::to_string(n->id())), "") << n->name();
   for (const Node* n : {kids[2], kids[9], kids[11], kids[19]})
     EXPECT_EQ(node_line(dot, "n" + std::to_string(n->id())), "") << n->name();
+}
+
+// A goal sequence of PA-BT's shape: each goal a Fallback of its condition and a Sequence
+// "Act(k)" of a precondition and the action. Goal 0 holds (finished), goal 1 holds after a
+// failed first alternative, goal 2 holds and is the newest subtree, goal 3's action runs.
+struct Goals {
+  std::vector<Node*> goals;
+  Node* failed = nullptr;  // under goal 1
+  Node* running = nullptr;
+};
+
+Goals goal_sequence(Tree& tree) {
+  Goals g;
+  auto& root = tree.create<Sequence>("goals");
+  for (int k = 0; k < 4; ++k) {
+    const std::string n = std::to_string(k);
+    auto& holds = tree.condition("done(" + n + ")", [k] { return k < 3; });
+    auto& pre = tree.condition("ready(" + n + ")", [] { return true; });
+    auto& act = tree.action("Act(" + n + ")", {.start = [] { return Status::Running; }});
+    auto& seq = tree.create<Sequence>("Act(" + n + ")", {&pre, &act});
+    Node* first = &holds;
+    if (k == 1) {  // a Fallback whose first alternative fails and whose second holds
+      auto& no = tree.condition("blocked(1)", [] { return false; });
+      auto& inner = tree.create<Fallback>("", {&no, &holds});
+      g.failed = &no;
+      first = &inner;
+    }
+    g.goals.push_back(&tree.create<Fallback>("done(" + n + ")", {first, &seq}));
+    root.add_child(*g.goals.back());
+    if (k == 3) g.running = &act;
+  }
+  tree.set_root(root);
+  tree.tick();
+  return g;
+}
+
+TEST(Export, DotFoldsFinishedSubtreesButNeverARunningOrFailedNode) {
+  Tree tree;
+  const Goals g = goal_sequence(tree);
+  ASSERT_EQ(g.running->status(), Status::Running);
+  ASSERT_EQ(g.failed->status(), Status::Failure);
+  const auto id = [](const Node* n) { return "n" + std::to_string(n->id()); };
+  DotOptions options;
+  options.fold_finished = true;
+  options.legend = true;
+  options.newest_subtree = g.goals[2]->id();
+  const std::string dot = to_dot(tree, options);
+  // Goal 0: its Fallback, condition, Sequence, precondition and action as one box.
+  const std::string done = node_line(dot, id(g.goals[0]));
+  EXPECT_THAT(done, HasSubstr("label=\"✓ done(0) — 5 nodes\\n#"));
+  EXPECT_THAT(done, HasSubstr("fillcolor=\"#82e0aa\""));
+  EXPECT_THAT(done, HasSubstr("tooltip=\"finished, folded:\\n? done(0) #"));
+  EXPECT_THAT(done, HasSubstr("\\nAct(0) #"));
+  for (const Node* c : g.goals[0]->children())
+    EXPECT_EQ(node_line(dot, id(c)), "") << c->name();
+  // Goal 1 succeeded with a failed node inside, goal 2 is the newest, goal 3 runs: all drawn.
+  EXPECT_NE(node_line(dot, id(g.failed)), "");
+  EXPECT_NE(node_line(dot, id(g.goals[2]->children()[0])), "") << "the newest subtree";
+  EXPECT_NE(node_line(dot, id(g.running)), "");
+  EXPECT_NE(node_line(dot, id(tree.root())), "") << "the root is never folded";
+  EXPECT_THAT(dot, HasSubstr("a finished subtree folded")) << "the legend says what it is";
+  // A node listed in `keep` (it ran at another tick the drawing serves) keeps its subtree.
+  options.keep = {g.goals[0]->children()[0]->id()};
+  EXPECT_NE(node_line(to_dot(tree, options), id(g.goals[0]->children()[0])), "");
+  // Off (the snapshots' default): every node drawn, nothing says "✓".
+  options = {};
+  EXPECT_THAT(to_dot(tree, options), Not(HasSubstr("✓")));
+  EXPECT_NE(node_line(to_dot(tree, options), id(g.goals[0]->children()[0])), "");
+}
+
+TEST(Export, DotFoldsAsFinishedTheNodesListedAsSucceeded) {
+  Tree tree;
+  const Goals g = goal_sequence(tree);
+  std::vector<DotNode> nodes = dot_nodes(tree);
+  for (DotNode& n : nodes)
+    n.status = Status::Idle;  // as the replay page draws them
+  DotOptions options;
+  options.fold_finished = true;
+  std::ostringstream unlisted;
+  write_dot(nodes, unlisted, options);
+  EXPECT_THAT(unlisted.str(), Not(HasSubstr("✓"))) << "an IDLE root is not finished";
+  options.succeeded = {g.goals[0]->id(), g.goals[3]->id()};
+  options.keep = {g.running->id()};
+  std::ostringstream listed;
+  write_dot(nodes, listed, options);
+  EXPECT_THAT(listed.str(), HasSubstr("✓ done(0) — 5 nodes"));
+  EXPECT_THAT(listed.str(), Not(HasSubstr("✓ done(3)"))) << "its action is kept";
 }
 
 TEST(Export, XmlMatchesGolden) {

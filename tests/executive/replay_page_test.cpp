@@ -4,13 +4,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "executive/executive.hpp"
+#include "executive/replay/page_meshes.hpp"
 #include "executive/replay/replay_page.hpp"
 #include "run_test_scenarios.hpp"
 #include "scenario_test_support.hpp"
@@ -137,6 +142,174 @@ TEST(ReplayPage, WideNodesAreFoldedButNotTheChildrenThatRunOrFailAtAnyTickOfTheD
       page_data(replay_page(again, "wide.jsonl", fake_three(), nullptr, {.max_tree_children = 0}));
   EXPECT_THAT(unfolded["trees"][0]["svg"].get<std::string>(), HasSubstr("<title>n30</title>"));
   EXPECT_THAT(unfolded["trees"][0]["svg"].get<std::string>(), ::testing::Not(HasSubstr("more")));
+}
+
+// A goal sequence of three PA-BT goals (Fallback of the condition and an action's Sequence):
+// goal #1 holds at both ticks of the one drawing, goal #5 runs at the first and fails at the
+// second, goal #9 holds at the first tick only (not ticked at the second).
+std::string finished_goals_trace() {
+  std::string nodes = "[0,null,\"Sequence\",\"goals\",\"→\"]";
+  for (int g : {1, 5, 9}) {
+    const std::string k = std::to_string(g), name = "in_region(o" + k + ")";
+    nodes += ",[" + k + ",0,\"Fallback\",\"" + name + "\",\"?\"]";
+    nodes += ",[" + std::to_string(g + 1) + "," + k + ",\"Condition\",\"" + name + "\"]";
+    nodes += ",[" + std::to_string(g + 2) + "," + k + ",\"Sequence\",\"Place(o" + k + ")\",\"→\"]";
+    nodes += ",[" + std::to_string(g + 3) + "," + std::to_string(g + 2) + ",\"Action\",\"Place(o" +
+             k + ")\"]";
+  }
+  return "{\"type\":\"start\",\"scenario\":\"goals\",\"seed\":1,\"tick_hz\":10}\n"
+         "{\"type\":\"scene\",\"floor\":{}}\n"
+         "{\"type\":\"poses\",\"t\":0,\"objects\":[]}\n"
+         "{\"type\":\"tree\",\"t\":0,\"nodes\":[" +
+         nodes +
+         "]}\n"
+         "{\"type\":\"tick\",\"t\":0,\"nodes\":[[0,\"R\"],[1,\"S\"],[2,\"S\"],[5,\"R\"],[6,\"F\"],"
+         "[7,\"R\"],[8,\"R\"],[9,\"S\"],[10,\"S\"]]}\n"
+         "{\"type\":\"tick\",\"t\":0.1,\"nodes\":[[0,\"F\"],[1,\"S\"],[2,\"S\"],[5,\"F\"],[6,\"F\"]"
+         ","
+         "[7,\"F\"],[8,\"F\"]]}\n"
+         "{\"type\":\"end\",\"t\":0.2,\"outcome\":\"goal_unreachable\"}\n";
+}
+
+TEST(ReplayPage, SubtreesFinishedAtEveryTickOfTheDrawingAreFoldedNeverARunningOrFailedOne) {
+  std::istringstream trace(finished_goals_trace());
+  const std::string svg =
+      page_data(replay_page(trace, "goals.jsonl", fake_three()))["trees"][0]["svg"];
+  const auto drawn = [&](int id) {
+    return svg.find("<title>n" + std::to_string(id) + "</title>") != std::string::npos;
+  };
+  EXPECT_THAT(svg, HasSubstr("✓ in_region(o1) — 4 nodes"));
+  EXPECT_TRUE(drawn(1)) << "the box keeps its root's name, so the page colours it";
+  for (int id : {2, 3, 4})
+    EXPECT_FALSE(drawn(id)) << "#" << id << " is inside the finished box";
+  for (int id : {5, 6, 7, 8})
+    EXPECT_TRUE(drawn(id)) << "#" << id << " runs or fails at a tick of the drawing";
+  for (int id : {9, 10, 11})
+    EXPECT_TRUE(drawn(id)) << "#" << id << ": goal #9 is not ticked at the second tick";
+
+  std::istringstream again(finished_goals_trace());
+  const std::string unfolded = page_data(replay_page(again, "goals.jsonl", fake_three(), nullptr,
+                                                     {.fold_finished = false}))["trees"][0]["svg"];
+  EXPECT_THAT(unfolded, ::testing::Not(HasSubstr("✓")));
+  EXPECT_THAT(unfolded, HasSubstr("<title>n3</title>"));
+}
+
+// The bytes of standard base64 text.
+std::vector<unsigned char> unbase64(const std::string& text) {
+  const std::string digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::vector<unsigned char> out;
+  std::uint32_t bits = 0;
+  int count = 0;
+  for (char c : text) {
+    if (c == '=') break;
+    bits = (bits << 6) | static_cast<std::uint32_t>(digits.find(c));
+    count += 6;
+    if (count >= 8) {
+      count -= 8;
+      out.push_back(static_cast<unsigned char>((bits >> count) & 0xFF));
+    }
+  }
+  return out;
+}
+
+// A trace of pabt_mobile7 with two links posed: the gripper (a mesh in its URDF) and a frame
+// of the URDF that has no <visual>.
+std::string mobile7_trace(const std::string& robot = "pabt_mobile7") {
+  const std::string box =
+      "{\"shape\":{\"type\":\"box\",\"size\":[0.05,0.05,0.05]},\"origin\":[0,0,0,0,0,0,1]}";
+  return "{\"type\":\"start\",\"scenario\":\"m7\",\"seed\":1,\"tick_hz\":10}\n"
+         "{\"type\":\"scene\",\"floor\":{},\"robot\":{\"name\":\"" +
+         robot +
+         "\",\"links\":["
+         "{\"name\":\"gripper_link\",\"parent\":\"\",\"arm\":\"arm\",\"collisions\":[" +
+         box +
+         "]},"
+         "{\"name\":\"gripper_grasping_frame\",\"parent\":\"\",\"arm\":\"arm\",\"collisions\":[" +
+         box +
+         "]}],\"arms\":[]}}\n"
+         "{\"type\":\"poses\",\"t\":0,\"objects\":[]}\n"
+         "{\"type\":\"end\",\"t\":0.1,\"outcome\":\"goal_reached\"}\n";
+}
+
+world::RobotVisuals mobile7_visuals() {
+  const std::filesystem::path robot =
+      std::filesystem::path(PABT_SOURCE_DIR) / "scenarios/robots/pabt_mobile7";
+  return world::load_robot_visuals(robot / "urdf/pabt_mobile7.urdf", {{"pabt_mobile7", robot}});
+}
+
+TEST(ReplayPage, AMeshLinkIsDrawnFromItsVisualMeshEmbeddedOnce) {
+  const world::RobotVisuals visuals = mobile7_visuals();
+  ASSERT_TRUE(visuals.problems.empty()) << visuals.problems.front();
+  const world::TriangleMesh& gripper = *visuals.links.at("gripper_link").at(0).mesh;
+  std::istringstream trace(mobile7_trace());
+  PageStats stats;
+  const nlohmann::json data =
+      page_data(replay_page(trace, "m7.jsonl", fake_three(), &stats, {.visuals = visuals}));
+  const nlohmann::json& links = data["scene"]["robot"]["links"];
+  ASSERT_TRUE(links[0].contains("visuals"));
+  const nlohmann::json& v = links[0]["visuals"][0];
+  EXPECT_EQ(v["shape"]["type"], "mesh");
+  EXPECT_EQ(v["origin"], nlohmann::json::parse("[0,0,0,0,0,0,1]"));
+  EXPECT_EQ(v["color"].size(), 4u) << "the URDF's material";
+  EXPECT_FALSE(links[1].contains("visuals")) << "no <visual>: drawn from its collision box";
+  EXPECT_EQ(links[1]["collisions"].size(), 1u);
+  EXPECT_EQ(stats.visual_links, 1u);
+  ASSERT_EQ(data["meshes"].size(), 1u) << "only the meshes of links the trace poses";
+
+  // Every vertex of the visual mesh, back from its 16-bit positions within half a step.
+  const nlohmann::json& m = data["meshes"][v["shape"]["mesh"].get<std::size_t>()];
+  ASSERT_LE(gripper.triangles.size(), kMaxPageMeshTriangles);
+  EXPECT_EQ(m["vertices"], gripper.vertices.size());
+  EXPECT_EQ(m["triangles"], gripper.triangles.size());
+  EXPECT_EQ(stats.mesh_triangles, gripper.triangles.size());
+  const std::vector<unsigned char> bytes = unbase64(m["positions"]);
+  ASSERT_EQ(bytes.size(), 6 * gripper.vertices.size());
+  for (std::size_t i = 0; i < gripper.vertices.size(); ++i) {
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t at = 2 * (3 * i + static_cast<std::size_t>(a));
+      const double q = bytes[at] | (bytes[at + 1] << 8);
+      const double step = m["step"][a];
+      EXPECT_NEAR(m["min"][a].get<double>() + step * q, gripper.vertices[i][a], step / 2 + 1e-9);
+    }
+  }
+  EXPECT_EQ(unbase64(m["indices"]).size(), 3 * 2 * gripper.triangles.size()) << "16-bit indices";
+
+  // Visuals of another robot are not drawn on this one.
+  std::istringstream other(mobile7_trace("single_arm"));
+  PageStats other_stats;
+  const nlohmann::json plain =
+      page_data(replay_page(other, "m7.jsonl", fake_three(), &other_stats, {.visuals = visuals}));
+  EXPECT_FALSE(plain["scene"]["robot"]["links"][0].contains("visuals"));
+  EXPECT_TRUE(plain["meshes"].empty());
+  ASSERT_EQ(other_stats.notes.size(), 1u);
+  EXPECT_THAT(other_stats.notes[0], HasSubstr("drawn from collision shapes"));
+}
+
+TEST(ReplayPage, MeshesPastTheCapAreDecimated) {
+  // A 200 x 100 grid of quads folded into a tube: 40 000 triangles.
+  world::TriangleMesh tube;
+  const int around = 200, along = 100;
+  for (int j = 0; j <= along; ++j)
+    for (int i = 0; i < around; ++i) {
+      const double a = 2 * 3.141592653589793 * i / around;
+      tube.vertices.emplace_back(0.1 * std::cos(a), 0.1 * std::sin(a), 0.5 * j / along);
+    }
+  for (int j = 0; j < along; ++j)
+    for (int i = 0; i < around; ++i) {
+      const int p = j * around + i, q = j * around + (i + 1) % around;
+      tube.triangles.push_back({p, q, q + around});
+      tube.triangles.push_back({p, q + around, p + around});
+    }
+  const CompactMesh m = compact_mesh(tube, 4000);
+  EXPECT_TRUE(m.decimated);
+  EXPECT_EQ(m.source_triangles, 40000u);
+  EXPECT_LE(m.indices.size() / 3, 4000u);
+  EXPECT_GE(m.indices.size() / 3, 1000u) << "as fine a grid as fits";
+  for (int a = 0; a < 3; ++a)  // the decimated tube still spans the tube's box
+    EXPECT_NEAR(65535 * m.step[a], a == 2 ? 0.5 : 0.2, 0.02);
+  const CompactMesh small = compact_mesh(tube, 50000);
+  EXPECT_FALSE(small.decimated);
+  EXPECT_EQ(small.indices.size(), 3 * tube.triangles.size());
 }
 
 TEST(ReplayPage, NodesAreFilledWithTheSnapshotsColours) {

@@ -18,7 +18,8 @@ if(NOT EXISTS "${WORK}/dot/final.dot" AND NOT dots MATCHES "final")
   message(FATAL_ERROR "no final snapshot among ${dots}")
 endif()
 # `pabt dot` colours the final tree as the snapshots do (one colouring code): the same fill,
-# node by node, as the run's final snapshot.
+# node by node, as the run's final snapshot (with every node drawn: the snapshots do not fold
+# finished subtrees, `pabt dot` does by default).
 function(fills_of text out)
   # Brackets out first: CMake does not split a list at a semicolon inside [ ].
   string(REPLACE "[" "(" text "${text}")
@@ -34,7 +35,7 @@ endfunction()
 file(GLOB final_snapshot "${WORK}/dot/*final.dot")
 file(READ "${final_snapshot}" snapshot)
 fills_of("${snapshot}" snapshot_fills)
-expect_run(0 ARGS dot scenarios/moving_obstacle.yaml OUT_MATCH "^digraph")
+expect_run(0 ARGS dot scenarios/moving_obstacle.yaml --no-fold-finished OUT_MATCH "^digraph")
 fills_of("${LAST_OUT}" dot_fills)
 if(NOT snapshot_fills STREQUAL dot_fills)
   message(FATAL_ERROR "pabt dot and the final snapshot colour the tree differently:\n"

@@ -7,6 +7,7 @@ pabt_add_unit_tests(pabt_world_tests LAYER world
     faults_test.cpp
     grasping_test.cpp
     kinematics_test.cpp
+    link_visuals_test.cpp
     mesh_test.cpp
     mobile7_model_test.cpp
     package_resolver_test.cpp
