@@ -28,6 +28,8 @@ namespace {
 
 using namespace pabt::world;  // NOLINT: a benchmark program
 using pabt::bench::run_timed;
+using pabt::bench::skip_if_failed;
+using pabt::bench::step_robot_moving;
 using pabt::planner::manipulation::DomainParams;
 using pabt::planner::manipulation::ManipulationContext;
 
@@ -43,11 +45,6 @@ std::vector<double> tucked(const SceneSpec& s) {
   return s.robot.arm_start.at(0).second;
 }
 
-void set_rtf(benchmark::State& state, const Simulation& sim) {
-  state.counters["rtf"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * sim.step_size(), benchmark::Counter::kIsRate);
-}
-
 // One iteration is one 1/240 s step. The base drives to and fro in the first room while the
 // arm pans from one side to the other, tucked: every step runs both controllers with their
 // FCL blocking checks and poses the 15 link bodies.
@@ -55,23 +52,14 @@ void BM_Mobile7_Step_RobotMoving(benchmark::State& state) {
   const SceneSpec spec = bench_scene();
   Simulation sim(spec);
   sim.advance(1.0);
-  const std::vector<Pose2> legs{{-2.2, -0.8, 0.5}, {-3.0, 0.6, -0.5}};
   std::vector<double> left = tucked(spec), right = tucked(spec);
   left[0] = 1.0;
   right[0] = -1.0;
-  CommandId base = kNoCommand, arm = kNoCommand;
-  std::size_t leg = 0;
-  for (auto _ : state) {
-    if (base == kNoCommand || !sim.command_status(base).running())
-      base = sim.follow_base_path({legs[leg++ % legs.size()]});
-    if (arm == kNoCommand || !sim.command_status(arm).running())
-      arm = sim.follow_arm_path("arm", {left, right});
-    sim.step();
-  }
-  set_rtf(state, sim);
-  for (const CommandId id : {base, arm})
-    if (!sim.command_status(id).running() && sim.command_status(id).failed())
-      state.SkipWithError(sim.command_status(id).message.c_str());
+  const auto last =
+      step_robot_moving(state, sim, {{-2.2, -0.8, 0.5}, {-3.0, 0.6, -0.5}}, "arm", left, right);
+  // Both: a pan of the 7-DOF arm can be stopped against the robot itself, not only the drive.
+  skip_if_failed(state, sim, last.base);
+  skip_if_failed(state, sim, last.arm);
 }
 BENCHMARK(BM_Mobile7_Step_RobotMoving)->Unit(benchmark::kMicrosecond)->UseRealTime();
 

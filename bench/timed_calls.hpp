@@ -2,14 +2,18 @@
 
 // Per-call timing for benchmarks whose calls differ (a new seed or a new target each call):
 // the median and 95th percentile of the calls' wall and CPU times, which Google Benchmark's
-// mean hides. Shared by the motion and the robot benchmarks.
+// mean hides. Shared by the motion and the robot benchmarks. And the simulation benchmarks'
+// real-time factor with the robot moving (the world and the mobile7 benchmarks).
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <string_view>
 #include <vector>
+
+#include "world/simulation.hpp"
 
 namespace pabt::bench {
 
@@ -49,6 +53,47 @@ void run_timed(benchmark::State& state, Body body) {
   state.counters["cpu_p50_us"] = percentile(cpu, 0.50);
   state.counters["cpu_p95_us"] = percentile(cpu, 0.95);
   state.counters["success"] = static_cast<double>(succeeded) / calls;
+}
+
+/// The real-time factor as the counter "rtf": simulated seconds per wall second, one
+/// iteration being one step of `sim`.
+inline void set_rtf(benchmark::State& state, const world::Simulation& sim) {
+  state.counters["rtf"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * sim.step_size(), benchmark::Counter::kIsRate);
+}
+
+/// The commands a moving-robot benchmark gave last.
+struct MovingCommands {
+  world::CommandId base = world::kNoCommand;
+  world::CommandId arm = world::kNoCommand;
+};
+
+/// One step per iteration with the robot moving the whole time: the base drives the `legs` in
+/// turn, arm `arm` swings from `left` to `right` and back, each given again as soon as it ends,
+/// so every step runs both controllers with their FCL blocking checks and poses the link
+/// bodies. Sets "rtf"; returns the last commands, for the caller's own checks of how they
+/// ended.
+inline MovingCommands step_robot_moving(benchmark::State& state, world::Simulation& sim,
+                                        const std::vector<world::Pose2>& legs, std::string_view arm,
+                                        const std::vector<double>& left,
+                                        const std::vector<double>& right) {
+  MovingCommands c;
+  std::size_t leg = 0;
+  for (auto _ : state) {
+    if (c.base == world::kNoCommand || !sim.command_status(c.base).running())
+      c.base = sim.follow_base_path({legs[leg++ % legs.size()]});
+    if (c.arm == world::kNoCommand || !sim.command_status(c.arm).running())
+      c.arm = sim.follow_arm_path(arm, {left, right});
+    sim.step();
+  }
+  set_rtf(state, sim);
+  return c;
+}
+
+/// Marks the benchmark failed when command `id` ended failed.
+inline void skip_if_failed(benchmark::State& state, world::Simulation& sim, world::CommandId id) {
+  if (!sim.command_status(id).running() && sim.command_status(id).failed())
+    state.SkipWithError(sim.command_status(id).message.c_str());
 }
 
 }  // namespace pabt::bench

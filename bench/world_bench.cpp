@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "timed_calls.hpp"
 #include "world/geometry.hpp"
 #include "world/robot_model.hpp"
 #include "world/self_collision_matrix.hpp"
@@ -22,6 +23,9 @@
 namespace {
 
 using namespace pabt::world;
+using pabt::bench::set_rtf;
+using pabt::bench::skip_if_failed;
+using pabt::bench::step_robot_moving;
 
 const std::vector<double> kFolded{0.0, -1.2, 2.4, 0.3};
 
@@ -78,11 +82,6 @@ SceneSpec bench_scene(bool meshes = false) {
   return s;
 }
 
-void set_rtf(benchmark::State& state, const Simulation& sim) {
-  state.counters["rtf"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * sim.step_size(), benchmark::Counter::kIsRate);
-}
-
 // One iteration is one 1/240 s step.
 void BM_Step_RobotIdle(benchmark::State& state) {
   Simulation sim(bench_scene());
@@ -98,22 +97,12 @@ BENCHMARK(BM_Step_RobotIdle)->Unit(benchmark::kMicrosecond)->UseRealTime();
 void BM_Step_RobotMoving(benchmark::State& state) {
   Simulation sim(bench_scene(state.range(0) != 0));
   sim.advance(2.0);
-  const std::vector<Pose2> legs{{0.8, 0.5, 0.5}, {-0.8, 0.8, -0.5}};
   std::vector<double> left = kFolded, right = kFolded;
   left[0] = 1.0;
   right[0] = -1.0;
-  CommandId base = kNoCommand, arm = kNoCommand;
-  std::size_t leg = 0;
-  for (auto _ : state) {
-    if (base == kNoCommand || !sim.command_status(base).running())
-      base = sim.follow_base_path({legs[leg++ % legs.size()]});
-    if (arm == kNoCommand || !sim.command_status(arm).running())
-      arm = sim.follow_arm_path("arm", {left, right});
-    sim.step();
-  }
-  set_rtf(state, sim);
-  if (!sim.command_status(base).running() && sim.command_status(base).failed())
-    state.SkipWithError(sim.command_status(base).message.c_str());
+  const auto last =
+      step_robot_moving(state, sim, {{0.8, 0.5, 0.5}, {-0.8, 0.8, -0.5}}, "arm", left, right);
+  skip_if_failed(state, sim, last.base);
 }
 // Arg 0: primitive link shapes; 1: the same links as meshes.
 BENCHMARK(BM_Step_RobotMoving)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();

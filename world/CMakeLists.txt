@@ -6,6 +6,7 @@ add_library(pabt_world
   base_path_follower.cpp
   collision_scene.cpp
   commands.cpp
+  convex_envelope.cpp
   event_schedule.cpp
   fault_injector.cpp
   fcl_geometry.cpp

@@ -11,6 +11,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "world/base_path_follower.hpp"
+#include "world/convex_envelope.hpp"
 #include "world/fcl_geometry.hpp"
 #include "world/self_collision_cache.hpp"
 #include "world/world_error.hpp"
@@ -72,6 +73,42 @@ struct RobotPart {
   int link;
   std::string name;  // robot/<link>
   Part part;
+};
+
+// The robot's envelope (`Impl::Envelope`) bounds its parts with this margin: more than FCL's
+// GJK tolerance and the hull's rounding, so that a part that touches a body within the
+// narrow phase's precision leaves the envelope overlapping it, never just touching.
+constexpr double kEnvelopeMargin = 1e-4;  // metres
+// Robot queries in a row at one configuration before its envelope is built (see
+// `Impl::envelope_clears`).
+constexpr int kEnvelopeAfter = 3;
+
+/// The envelope's FCL object, whose box in the world is set from the base pose: FCL's own for
+/// a rotated convex body is the cube around its bounding sphere, which for a whole robot
+/// reaches below the floor and sends every query to the narrow phase against it.
+class EnvelopeObject : public Object {
+ public:
+  using Object::Object;
+  /// Places the body at `base` (a pose in the plane) with the tight box of its base-frame box
+  /// `local` turned by the base's heading.
+  void place(const Pose2& base, const fcl::AABBd& local) {
+    setTransform(base.to_isometry());
+    const double c = std::cos(base.theta), s = std::sin(base.theta);
+    fcl::AABBd box;
+    bool first = true;
+    for (const double x : {local.min_.x(), local.max_.x()})
+      for (const double y : {local.min_.y(), local.max_.y()}) {
+        const Eigen::Vector3d p(base.x + c * x - s * y, base.y + s * x + c * y, local.min_.z());
+        if (first)
+          box = fcl::AABBd(p);
+        else
+          box += p;
+        first = false;
+      }
+    box.min_.z() = local.min_.z();
+    box.max_.z() = local.max_.z();
+    aabb = box;
+  }
 };
 
 bool overlap(const Object& a, const Object& b) {
@@ -140,6 +177,26 @@ struct CollisionScene::Impl {
   mutable ArmJoints posed_joints;
   mutable std::vector<double> opening, posed_opening;  // per arm, as `RobotModel::fk_all`
 
+  // The broad phase of whole-robot queries at fixed joints (the base planner's validity, base
+  // pose sampling, path sweeps): one convex body in the base frame that holds every link and
+  // held object at joints `q`, and whether the robot at `q` is free of itself. Where the body
+  // hits nothing and the robot is free of itself, every exact check would find nothing too
+  // (each part lies inside the body, and self-collision does not depend on the base pose), so
+  // the query answers free; otherwise it runs the exact checks. Answers never change, only
+  // their cost: one narrow phase instead of one per link and the self-collision pairs.
+  struct Envelope {
+    ArmJoints q;
+    std::uint64_t held_version = 0;
+    std::unique_ptr<EnvelopeObject> body;  // null: the robot spans no volume
+    fcl::AABBd local;                      // the body's box in the base frame
+    bool self_free = false;
+  };
+  bool envelope_enabled = true;
+  std::uint64_t held_version = 0;  // counts attaches and detaches (the envelope holds the held)
+  mutable std::optional<Envelope> envelope;
+  mutable ArmJoints streak_joints;  // the joints of the last robot queries, and how many in a row
+  mutable int streak = 0;
+
   Impl(const RobotModel& r, SelfCollisionMatrix pairs)
       : robot(r), self_pairs(std::move(pairs)), joints(r.zero_joints()) {
     if (self_pairs.size() != robot.links().size())
@@ -179,7 +236,10 @@ struct CollisionScene::Impl {
     posed_opening = opening;
   }
   void invalidate_posed() { posed_base = Pose2{1e300, 0, 0}; }
-  void forget_held(const Body& body) { std::erase(held, &body); }
+  void forget_held(const Body& body) {
+    std::erase(held, &body);
+    ++held_version;
+  }
   void note_held(Body& body) {
     forget_held(body);
     const auto at =
@@ -202,6 +262,58 @@ struct CollisionScene::Impl {
     return q.hit;
   }
 
+  // The envelope at joints `q`: the one kept when it is for `q` and the same held objects; else,
+  // built when `build_now` or when this is the `kEnvelopeAfter`-th robot query in a row at
+  // `q`, null otherwise. Queries that move the joints (arm planning, IK checks) change `q`
+  // every call and never pay for a hull; those that move only the base (a route's thousands of
+  // checks) build it on their third.
+  Envelope* envelope_at(const ArmJoints& q, bool build_now) const {
+    if (envelope && envelope->held_version == held_version && envelope->q == q) return &*envelope;
+    if (!build_now) {
+      if (q != streak_joints) {
+        streak_joints = q;
+        streak = 0;
+      }
+      if (++streak < kEnvelopeAfter) return nullptr;
+    }
+    envelope = build_envelope(q);
+    return &*envelope;
+  }
+
+  Envelope build_envelope(const ArmJoints& q) const {
+    Envelope e;
+    e.q = q;
+    e.held_version = held_version;
+    place_robot(Pose2{}, q);
+    e.self_free = !self_hit(IgnoreSet{});
+    std::vector<Eigen::Vector3d> points;
+    for (const RobotPart& p : robot_parts)
+      append_bounding_points(*p.part.object, points);
+    for (const Body* body : held)
+      for (const Part& part : body->carried)
+        append_bounding_points(*part.object, points);
+    const auto hull = convex_envelope(points, kEnvelopeMargin);
+    if (!hull) return e;
+    e.body = std::make_unique<EnvelopeObject>(
+        make_fcl_geometry(ShapePart{Shape{}, Eigen::Isometry3d::Identity(), hull}));
+    e.local = fcl::AABBd(hull->min, hull->max);
+    return e;
+  }
+
+  // True when the robot at (`b`, `q`) certainly hits nothing apart from `ignore`: its envelope
+  // hits no world body (held objects' places skipped, as `robot_hit` skips them) and, unless
+  // `ignore` turns self-collision off, the robot at `q` is free of itself with nothing ignored
+  // (ignoring more only leaves pairs out). False says nothing.
+  bool envelope_clears(const Pose2& b, const ArmJoints& q, const IgnoreSet& ignore,
+                       bool build_now = false) const {
+    if (!envelope_enabled) return false;
+    Envelope* e = envelope_at(q, build_now);
+    if (e == nullptr || !e->body) return false;
+    if (!e->self_free && !ignore.ignores(BodyCategory::Robot)) return false;
+    e->body->place(b, e->local);
+    return world_hit(*e->body, ignore, nullptr, true) == nullptr;
+  }
+
   // Whether `link` takes part in a query narrowed to arm `only_arm` (-1: the whole robot).
   bool link_in_query(int link, int only_arm) const {
     return only_arm < 0 || robot.link(static_cast<std::size_t>(link)).arm == only_arm;
@@ -213,6 +325,7 @@ struct CollisionScene::Impl {
   // business (an arm halted on the floor must not keep the other arm from tucking).
   std::optional<std::string> robot_hit(const Pose2& b, const ArmJoints& q, const IgnoreSet& ignore,
                                        int only_arm = -1) const {
+    if (only_arm < 0 && envelope_clears(b, q, ignore)) return std::nullopt;
     const auto in_query = [&](int link) { return link_in_query(link, only_arm); };
     place_robot(b, q);
     for (const RobotPart& p : robot_parts) {
@@ -450,6 +563,15 @@ std::optional<std::string> CollisionScene::robot_config_collision(const Pose2& b
                                                                   const ArmJoints& q,
                                                                   const IgnoreSet& ignore) const {
   return impl_->robot_hit(base, q, ignore);
+}
+
+bool CollisionScene::robot_envelope_free(const Pose2& base, const ArmJoints& q,
+                                         const IgnoreSet& ignore) const {
+  return impl_->envelope_clears(base, q, ignore, true);
+}
+
+void CollisionScene::set_envelope_broad_phase(bool enabled) {
+  impl_->envelope_enabled = enabled;
 }
 
 std::optional<std::string> CollisionScene::self_collision(const ArmJoints& q) const {

@@ -139,6 +139,19 @@ class CollisionScene {
   /// self-collision; nullopt when free.
   std::optional<std::string> robot_config_collision(const Pose2& base, const ArmJoints& q,
                                                     const IgnoreSet& ignore = {}) const;
+  /// The cheap half of the robot queries above: true only when the robot at (`base`, `q`)
+  /// certainly hits nothing apart from `ignore`, because one convex body that holds every
+  /// link and held object at `q` (their hull, grown by 0.1 mm) hits no world body and the
+  /// robot at `q` is free of itself. False says nothing. The whole-robot queries
+  /// (`base_pose_free`, `robot_config_free`, `robot_config_collision`, the path sweeps) ask it
+  /// first once three of them in a row have had the same joints, and check link by link only
+  /// when it is false: the answers are the same, a route's checks cost one narrow phase
+  /// instead of one per link. Builds the body for `q` when it is not the one kept.
+  bool robot_envelope_free(const Pose2& base, const ArmJoints& q,
+                           const IgnoreSet& ignore = {}) const;
+  /// Turns that broad phase off (or on again; it is on by default): for tests and benchmarks
+  /// that compare it with the link-by-link checks.
+  void set_envelope_broad_phase(bool enabled);
   /// What the robot with joints `q` (and the objects it holds) hits of itself, wherever it
   /// stands: `robot/<link>` of the first link touched; nullopt when free. No world body takes
   /// part, so the answer holds for every base pose.

@@ -57,8 +57,8 @@ double RobotModel::joint_position(const LinkModel& l, std::span<const double> q,
   return l.mimic_multiplier * own_position(links_[l.mimic_of], q, opening) + l.mimic_offset;
 }
 
-void RobotModel::fk(std::size_t arm_index, std::span<const double> q, const Pose2& base,
-                    ArmFk& out) const {
+void RobotModel::fk(std::size_t arm_index, std::span<const double> q, const Pose2& base, ArmFk& out,
+                    double opening) const {
   const ArmModel& arm = arms_.at(arm_index);
   check_dof(arm, q);
   out.link_poses.resize(arm.links.size());
@@ -67,19 +67,20 @@ void RobotModel::fk(std::size_t arm_index, std::span<const double> q, const Pose
     const LinkModel& l = links_[arm.links[s]];
     const Eigen::Isometry3d& parent = arm.parent_slot[s] >= 0 ? out.link_poses[arm.parent_slot[s]]
                                                               : base_pose * base_offsets_[l.parent];
-    out.link_poses[s] = parent * joint_transform(l, joint_position(l, q, 1.0));
+    out.link_poses[s] = parent * joint_transform(l, joint_position(l, q, opening));
   }
   out.tcp = out.link_poses[arm.tcp_slot];
 }
 
-ArmFk RobotModel::fk(std::string_view arm, std::span<const double> q, const Pose2& base) const {
+ArmFk RobotModel::fk(std::string_view arm, std::span<const double> q, const Pose2& base,
+                     double opening) const {
   ArmFk out;
-  fk(arm_index(arm), q, base, out);
+  fk(arm_index(arm), q, base, out, opening);
   return out;
 }
 
 Eigen::Isometry3d RobotModel::tcp_pose(std::size_t arm_index, std::span<const double> q,
-                                       const Pose2& base) const {
+                                       const Pose2& base, double opening) const {
   const ArmModel& arm = arms_.at(arm_index);
   check_dof(arm, q);
   // Walk the chain from the TCP up to the first arm link, then multiply top-down.
@@ -89,7 +90,7 @@ Eigen::Isometry3d RobotModel::tcp_pose(std::size_t arm_index, std::span<const do
   for (; slot >= 0; slot = arm.parent_slot[slot]) {
     l = arm.links[slot];
     const LinkModel& link = links_[l];
-    below = joint_transform(link, joint_position(link, q, 1.0)) * below;
+    below = joint_transform(link, joint_position(link, q, opening)) * below;
   }
   return base.to_isometry() * base_offsets_[links_[l].parent] * below;
 }

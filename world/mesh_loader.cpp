@@ -43,7 +43,13 @@ void add_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& trans
     add_node(scene, *node.mChildren[c], transform * node.mChildren[c]->mTransformation, scale, out);
 }
 
-void compute_hull(CollisionMesh& mesh) {
+}  // namespace
+
+void compute_convex_hull(CollisionMesh& mesh) {
+  if (mesh.vertices.empty()) throw WorldError("the mesh is flat (its convex hull has no volume)");
+  mesh.hull_vertices.clear();
+  mesh.hull_faces.clear();
+  mesh.hull_face_count = 0;
   btConvexHullComputer hull;
   hull.compute(mesh.vertices.front().data(), static_cast<int>(sizeof(Eigen::Vector3d)),
                static_cast<int>(mesh.vertices.size()), 0.0, 0.0);
@@ -72,6 +78,8 @@ void compute_hull(CollisionMesh& mesh) {
   if (mesh.hull_vertices.size() < 4 || mesh.hull_volume < kMinHullVolume)
     throw WorldError("the mesh is flat (its convex hull has no volume)");
 }
+
+namespace {
 
 // Closed and consistently oriented: every directed edge appears once and its reverse once.
 bool is_closed(const CollisionMesh& mesh) {
@@ -125,7 +133,7 @@ std::shared_ptr<const CollisionMesh> load_collision_mesh(const std::filesystem::
     mesh->min = mesh->min.cwiseMin(v);
     mesh->max = mesh->max.cwiseMax(v);
   }
-  compute_hull(*mesh);
+  compute_convex_hull(*mesh);
   mesh->closed = is_closed(*mesh);
   if (mesh->closed) mesh->volume = enclosed_volume(*mesh);
   mesh->collides_as_hull = hull_is_faithful(*mesh);

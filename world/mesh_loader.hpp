@@ -51,6 +51,10 @@ inline constexpr double kMaxHullExcess = 0.1;
 /// concavity is free.
 bool hull_is_faithful(const CollisionMesh& mesh);
 
+/// Fills `mesh`'s hull (`hull_vertices`, `hull_faces`, `hull_face_count`, `hull_volume`) from
+/// its `vertices` (Bullet's btConvexHullComputer). Throws `WorldError` when the hull is flat.
+void compute_convex_hull(CollisionMesh& mesh);
+
 /// Reads `file` and multiplies every vertex by `scale` (per axis). Throws `WorldError` with a
 /// message that does not name the file (the caller says where it was asked for) when the file
 /// is missing or unreadable, Assimp cannot import it, it holds no triangles, or its hull has

@@ -220,12 +220,18 @@ class RobotModel {
   // ---- forward kinematics (kinematics.cpp) ------------------------------------------------
 
   /// Poses of the links that arm `arm` moves and of its TCP, for joint positions `q` (size
-  /// dof) and base pose `base`, its fingers open. Does not allocate once `out` has been used
-  /// for this arm.
-  void fk(std::size_t arm, std::span<const double> q, const Pose2& base, ArmFk& out) const;
-  ArmFk fk(std::string_view arm, std::span<const double> q, const Pose2& base) const;
-  /// Only the TCP pose (the cheapest query; for numerical IK). Does not allocate.
-  Eigen::Isometry3d tcp_pose(std::size_t arm, std::span<const double> q, const Pose2& base) const;
+  /// dof) and base pose `base`, its fingers at `opening` as in `fk_all` (1 open, 0 closed;
+  /// `Simulation::gripper_opening` is the hand's actual one). Does not allocate once `out` has
+  /// been used for this arm.
+  void fk(std::size_t arm, std::span<const double> q, const Pose2& base, ArmFk& out,
+          double opening = 1.0) const;
+  ArmFk fk(std::string_view arm, std::span<const double> q, const Pose2& base,
+           double opening = 1.0) const;
+  /// Only the TCP pose (the cheapest query; for numerical IK). Does not allocate. `opening`
+  /// matters only for a TCP on a finger link (a TCP on the hand, as usual, is where it is
+  /// whatever the fingers do).
+  Eigen::Isometry3d tcp_pose(std::size_t arm, std::span<const double> q, const Pose2& base,
+                             double opening = 1.0) const;
   /// `ArmModel::workspace_centre` in the world for base pose `base`: every TCP position the
   /// arm can take there lies within `ArmModel::workspace_radius` of it.
   Eigen::Vector3d workspace_centre(std::size_t arm, const Pose2& base) const {

@@ -124,12 +124,14 @@ void clamp_to(const JointLimits& limits, Eigen::VectorXd& q) {
 }
 
 /// Forward differences, stepping backwards at an upper limit so the FK is never evaluated
-/// outside the limits (a URDF chain's FK may not be defined there).
+/// outside the limits (a URDF chain's FK may not be defined there). A joint that wraps has no
+/// limit: its FK is defined at every angle, π + h included.
 void jacobian(IkProblem& problem, const JointLimits& limits, const Eigen::VectorXd& q,
               const Evaluation& at_q, double h, Eigen::MatrixXd& J, Evaluation& scratch) {
   Eigen::VectorXd probe = q;
   for (Eigen::Index j = 0; j < q.size(); ++j) {
-    const double step = q[j] + h <= limits.upper[j] ? h : -h;
+    const auto k = static_cast<std::size_t>(j);
+    const double step = limits.wraps_at(k) || q[j] + h <= limits.upper[k] ? h : -h;
     probe[j] = q[j] + step;
     problem.evaluate(probe, scratch);
     J.col(j) = (scratch.r - at_q.r) / step;
@@ -140,7 +142,9 @@ void jacobian(IkProblem& problem, const JointLimits& limits, const Eigen::Vector
 /// The damped least-squares step (q_next = q - step) with the joints that sit at a limit and
 /// would be pushed past it held still. Clamping the plain step instead spoils the other joints'
 /// share of it (computed as if the held joint had moved), and descents then stall against a
-/// limit next to a solution: an active-set projection.
+/// limit next to a solution: an active-set projection. A joint that wraps is never held: at
+/// ±π it goes on round (`clamp_to` wraps it), as the wrist roll of a 7-DOF arm must to reach
+/// an orientation on the other side of π from its seed.
 Eigen::VectorXd limited_step(const Eigen::MatrixXd& JtJ, const Eigen::VectorXd& gradient,
                              double damping, const Eigen::VectorXd& q, const JointLimits& limits) {
   const Eigen::Index n = q.size();
@@ -162,6 +166,7 @@ Eigen::VectorXd limited_step(const Eigen::MatrixXd& JtJ, const Eigen::VectorXd& 
     bool more = false;
     for (Eigen::Index j = 0; j < n; ++j) {
       const auto k = static_cast<std::size_t>(j);
+      if (limits.wraps_at(k)) continue;
       const bool pushed_below = q[j] <= limits.lower[k] && step[j] > 0.0;
       const bool pushed_above = q[j] >= limits.upper[k] && step[j] < 0.0;
       if (!held[k] && (pushed_below || pushed_above)) held[k] = more = true;

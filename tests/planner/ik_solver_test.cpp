@@ -237,6 +237,33 @@ TEST_F(FourDofIk, APrismaticLiftInMetresIsSolvedWithTheArm) {
   }
 }
 
+// A continuous joint (a wrist roll) seeded at π whose target lies just past π, at -3.0 rad: the
+// shorter way is on round through ±π. Its range [-π, π] is no limit: the solver must not hold
+// it at π as it holds a bounded joint at its limit (it did, and failed with no restarts left).
+TEST(WrappingJointIk, TurnsOnThroughPiInsteadOfStoppingThere) {
+  const ForwardKinematics roll = [](std::span<const double> q) {
+    // A 0.3 m arm turned about z by the roll, 0.2 m along a bounded prismatic joint's x.
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = Eigen::Vector3d(q[1], 0.0, 0.0);
+    t.rotate(Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitZ()));
+    t.translate(Eigen::Vector3d(0.3, 0.0, 0.0));
+    return t;
+  };
+  const JointLimits limits{{-M_PI, 0.0}, {M_PI, 0.5}, {1, 0}};
+  const Q goal_q{-3.0, 0.2};
+  const Eigen::Isometry3d goal = roll(goal_q);
+  const IkTarget target{.position = goal.translation(),
+                        .orientation = Eigen::Matrix3d(goal.linear())};
+  for (const double seed : {M_PI, -M_PI}) {
+    const IkOptions options{.seed = {seed, 0.2}, .max_restarts = 0};
+    const IkResult r = solve_ik(roll, limits, target, options);
+    ASSERT_TRUE(r.success) << "seed " << seed << ": " << r.failure_reason;
+    EXPECT_NEAR(r.q[0], -3.0, 1e-3);
+    EXPECT_TRUE(limits.contains(r.q));
+    EXPECT_EQ(r.attempts, 1);
+  }
+}
+
 TEST_F(FourDofIk, BadRequestsFailWithTheirReason) {
   EXPECT_FALSE(solve_ik(fk, limits, {}, {.seed = Q{0.0}}).success);
   EXPECT_FALSE(solve_ik(fk, JointLimits{}, {}).success);

@@ -12,6 +12,7 @@ pabt_add_unit_tests(pabt_world_tests LAYER world
     package_resolver_test.cpp
     physics_test.cpp
     reach_test.cpp
+    robot_envelope_test.cpp
     joint_types_test.cpp
     robot_model_test.cpp
     self_collision_test.cpp

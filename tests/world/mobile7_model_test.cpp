@@ -112,6 +112,36 @@ TEST(Mobile7Model, OpenFingersStandOnEitherSideOfTheGraspingFrame) {
   EXPECT_TRUE(right.isApprox(Eigen::Vector3d(0.04, -0.05, 0.0), 1e-9)) << right.transpose();
 }
 
+// fk places the fingers where the hand's opening puts them (closed: 3 cm off the palm's centre
+// plane, half-way: 4 cm), as fk_all does; the TCP is on the palm and stays put.
+TEST(Mobile7Model, FkPlacesTheFingersAtTheHandsOpening) {
+  const RobotModel robot = load_mobile7();
+  const ArmModel& arm = robot.arm(0);
+  const std::vector<double> q{0.3, -0.4, 0.2, 1.1, -0.5, 0.7, 2.0};
+  const Pose2 base{0.5, -0.2, 0.4};
+  const int finger = static_cast<int>(robot.link_index("l_gripper_finger_link"));
+  const int mimic = static_cast<int>(robot.link_index("r_gripper_finger_link"));
+  std::size_t slot = 0, mimic_slot = 0;
+  for (std::size_t s = 0; s < arm.links.size(); ++s) {
+    if (arm.links[s] == finger) slot = s;
+    if (arm.links[s] == mimic) mimic_slot = s;
+  }
+  std::vector<Eigen::Isometry3d> all;
+  for (const double opening : {0.0, 0.5, 1.0}) {
+    ArmFk fk;
+    robot.fk(0, q, base, fk, opening);
+    const std::vector<double> openings{opening};
+    robot.fk_all(base, {q}, all, openings);
+    EXPECT_TRUE(fk.link_poses[slot].isApprox(all[static_cast<std::size_t>(finger)], 1e-12));
+    EXPECT_TRUE(fk.link_poses[mimic_slot].isApprox(all[static_cast<std::size_t>(mimic)], 1e-12));
+    const Eigen::Isometry3d palm = fk.link_poses[arm.parent_slot[slot]];
+    const double y = (palm.inverse() * fk.link_poses[slot].translation()).y();
+    EXPECT_NEAR(y, 0.03 + 0.02 * opening, 1e-9) << "opening " << opening;
+    EXPECT_TRUE(fk.tcp.isApprox(robot.tcp_pose(0, q, base, opening), 1e-12));
+    EXPECT_TRUE(fk.tcp.isApprox(robot.tcp_pose(0, q, base), 1e-12));
+  }
+}
+
 TEST(Mobile7Model, EveryLinkCollidesAsAMeshTheMillimetrePalmScaledToMetres) {
   const RobotModel robot = load_mobile7();
   int meshes = 0;
