@@ -75,9 +75,9 @@ struct RobotPart {
   Part part;
 };
 
-// The robot's envelope (`Impl::Envelope`) bounds its parts with this margin: more than FCL's
-// GJK tolerance and the hull's rounding, so that a part that touches a body within the
-// narrow phase's precision leaves the envelope overlapping it, never just touching.
+// The robot's envelope (`Impl::Envelope`) bounds its parts with this margin: far more than
+// FCL's GJK tolerance, so that a part that touches a body within the narrow phase's precision
+// leaves the envelope overlapping it, never just touching.
 constexpr double kEnvelopeMargin = 1e-4;  // metres
 // Robot queries in a row at one configuration before its envelope is built (see
 // `Impl::envelope_clears`).

@@ -14,9 +14,10 @@
 namespace pabt::world {
 
 /// The convex hull of `points`, grown about its centroid until every face lies at least
-/// `margin` metres beyond the hull of the points (scaling a convex body about an inner point
-/// by s > 1 moves every face outwards by (s - 1) times its distance from that point, and keeps
-/// the body containing the original). Only the `hull_*` fields are filled. Null when the
+/// `margin` metres beyond every point (scaling a convex body about an inner point by s > 1
+/// moves each face outwards by (s - 1) times its distance from that point; the growth also
+/// covers the rounding of Bullet's single-precision hull, whose corners can lie ~1e-4 of the
+/// extent off the points). Only the `hull_*` fields and the box are filled. Null when the
 /// points span no volume (fewer than four, or all in a plane).
 std::shared_ptr<const CollisionMesh> convex_envelope(std::span<const Eigen::Vector3d> points,
                                                      double margin);

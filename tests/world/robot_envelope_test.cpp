@@ -209,9 +209,13 @@ TEST(ConvexEnvelope, HoldsEveryPointWithItsMargin) {
     const auto corner = [&](int k) -> const Eigen::Vector3d& {
       return hull->hull_vertices[static_cast<std::size_t>(hull->hull_faces[at + 1 + k])];
     };
-    const Eigen::Vector3d n = (corner(1) - corner(0)).cross(corner(2) - corner(0)).normalized();
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    const int count = hull->hull_faces[at];
+    for (int k = 0; k < count; ++k)
+      n += corner(k).cross(corner((k + 1) % count));
+    n.normalize();
     for (const Eigen::Vector3d& p : points)
-      EXPECT_LE(n.dot(p - corner(0)), -margin + 1e-9) << "a point lies outside the envelope";
+      EXPECT_LE(n.dot(p - corner(0)), -margin + 1e-7) << "a point lies outside the envelope";
   }
   EXPECT_FALSE(convex_envelope(std::vector<Eigen::Vector3d>(3, Eigen::Vector3d::Zero()), margin));
   EXPECT_FALSE(convex_envelope(
