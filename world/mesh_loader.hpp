@@ -63,6 +63,10 @@ struct TriangleMesh {
 /// Assimp cannot import it, or it holds no triangles. Visual meshes are read with this alone.
 TriangleMesh load_triangle_mesh(const std::filesystem::path& file, const Eigen::Vector3d& scale);
 
+/// Fills `mesh`'s hull (`hull_vertices`, `hull_faces`, `hull_face_count`, `hull_volume`) from
+/// its `vertices` (Bullet's btConvexHullComputer). Throws `WorldError` when the hull is flat.
+void compute_convex_hull(CollisionMesh& mesh);
+
 /// `load_triangle_mesh`, with the hull and the rule on top. Throws `WorldError` with a
 /// message that does not name the file (the caller says where it was asked for) when the file
 /// is missing or unreadable, Assimp cannot import it, it holds no triangles, or its hull has
