@@ -38,7 +38,7 @@ class BoundManipulation final : public BoundDomain {
     return executive::why_false(literal, sim_, ctx_);
   }
   planner::manipulation::MotionStats motion_stats() const override { return ctx_.stats(); }
-  void planning_begins() override { scope_.emplace(ctx_); }
+  void planning_begins() override { scope_.emplace(ctx_.meter()); }
   void planning_ends() override { scope_.reset(); }
   std::unique_ptr<StateRecorder> make_state_recorder(TraceWriter& trace, const bt::Tree& tree,
                                                      double poses_hz) override {
@@ -51,7 +51,7 @@ class BoundManipulation final : public BoundDomain {
   // path_clear condition itself does.
   mutable planner::manipulation::ManipulationContext ctx_;
   planner::Domain domain_;
-  std::optional<planner::manipulation::ManipulationContext::PlanningScope> scope_;
+  std::optional<planner::manipulation::PlanningMeter::Scope> scope_;
 };
 
 DomainBinding make_binding() {

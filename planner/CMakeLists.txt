@@ -34,6 +34,7 @@ add_library(pabt_manipulation
   manipulation/base_actions.cpp
   manipulation/manipulation_context.cpp
   manipulation/manipulation_domain.cpp
+  manipulation/robot_checker.cpp
   manipulation/mover_checks.cpp
   manipulation/places.cpp
   manipulation/wait_ledger.cpp

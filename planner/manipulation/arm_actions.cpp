@@ -174,7 +174,7 @@ std::optional<Eigen::Vector3d> PutDownAction::free_spot(const world::Pose2& base
   // (route_clearance.hpp): a blocker carried aside must not be in the way again.
   const double clearance = std::max(
       ctx_.params().put_down_clearance,
-      route_clearance(footprint_radius(ctx_.sim().robot(), ctx_.travel_configuration()),
+      route_clearance(footprint_radius(ctx_.sim().robot(), ctx_.checker().travel_configuration()),
                       ctx_.sim().object_spec(object_).shape, ctx_.params().route_reuse_distance));
   const PlacementValidity ok = [&](const world::Shape& shape, const Eigen::Isometry3d& pose) {
     const Eigen::Vector2d at = pose.translation().head<2>();
@@ -201,14 +201,14 @@ std::optional<Route> PutDownAction::detour_to_a_free_spot() {
   movers.add(world::BodyCategory::Mover);
   // Once, not per try: the robot does not move while it looks, and with a broken arm the
   // travel configuration costs self-collision tests to find.
-  const world::ArmJoints tucked = ctx_.travel_configuration();
+  const world::ArmJoints tucked = ctx_.checker().travel_configuration();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int i = 0; i < kTries; ++i) {
     const double step = kMinStep + (kMaxStep - kMinStep) * i / (kTries - 1);
     const double bearing = 2.0 * M_PI * unit(ctx_.rng());
     const world::Pose2 pose{here.x + step * std::cos(bearing), here.y + step * std::sin(bearing),
                             here.theta};
-    if (!ctx_.robot_free(pose, tucked, movers)) continue;
+    if (!ctx_.checker().robot_free(pose, tucked, movers)) continue;
     if (!free_spot(pose)) continue;
     if (auto route = ctx_.plan_route(pose, {})) return route;
   }

@@ -62,7 +62,7 @@ WorldAction::Step lift_clear(ManipulationContext& ctx, std::size_t arm) {
 }
 
 WorldAction::Step tuck(ManipulationContext& ctx, std::size_t arm) {
-  return move_to(ctx, arm, [&ctx, arm] { return ctx.travel_configuration()[arm]; }, {});
+  return move_to(ctx, arm, [&ctx, arm] { return ctx.checker().travel_configuration()[arm]; }, {});
 }
 
 WorldAction::Step open_gripper(ManipulationContext& ctx, std::size_t arm) {

@@ -27,7 +27,7 @@ std::optional<world::Pose2> back_off_pose(ManipulationContext& ctx, std::size_t 
   const world::CollisionScene& scene = sim.collision_scene();
   const world::Pose2 here = sim.base_pose();
   world::ArmJoints tucked = sim.joints();
-  tucked[arm] = ctx.travel_configuration()[arm];
+  tucked[arm] = ctx.checker().travel_configuration()[arm];
   if (!scene.arm_config_collision(arm, here, tucked)) return std::nullopt;
   // What the robot touches now may be touched while moving away from it, as the base
   // controller allows (world/simulation_control.cpp, new_obstacle).

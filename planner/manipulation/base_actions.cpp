@@ -19,7 +19,7 @@ world::BaseLimits limits(const ManipulationContext& ctx) {
 
 bool at_travel(ManipulationContext& ctx, std::size_t arm) {
   const std::vector<double>& q = ctx.sim().joint_positions(ctx.sim().robot().arm(arm).name);
-  const std::vector<double> travel = ctx.travel_configuration()[arm];
+  const std::vector<double> travel = ctx.checker().travel_configuration()[arm];
   for (std::size_t i = 0; i < q.size(); ++i) {
     if (std::abs(q[i] - travel[i]) > 1e-3) return false;
   }

@@ -96,53 +96,11 @@ std::pair<world::Shape, Eigen::Isometry3d> resting_frame(const world::Shape& sha
 }
 
 ManipulationContext::ManipulationContext(world::Simulation& sim, DomainParams params)
-    : sim_(sim), params_(params), rng_(params.seed), travel_joints_(sim.joints()) {}
-
-world::ArmJoints ManipulationContext::travel_configuration() const {
-  world::ArmJoints q = travel_joints_;
-  bool any_broken = false;
-  for (std::size_t a = 0; a < q.size(); ++a) {
-    if (!sim_.arm_broken(sim_.robot().arm(a).name)) continue;
-    q[a] = sim_.joints()[a];
-    any_broken = true;
-  }
-  // A broken arm stopped wherever it was, perhaps across the space where another arm tucks,
-  // or where the object that arm holds sits when it tucks: that arm could then never tuck for
-  // a drive, and no route would be free for a robot that touches itself. It turns away on its
-  // first joint instead, by as little as clears the broken arm.
-  if (!any_broken || !sim_.collision_scene().self_collision(q)) return q;
-  for (std::size_t a = 0; a < q.size(); ++a) {
-    if (sim_.arm_broken(sim_.robot().arm(a).name)) continue;
-    if (auto turned = turned_clear_of_the_robot(a, q)) return *std::move(turned);
-  }
-  return q;
-}
-
-std::optional<world::ArmJoints> ManipulationContext::turned_clear_of_the_robot(
-    std::size_t arm, const world::ArmJoints& q) const {
-  // 0.1 rad steps: the smallest turn that clears keeps the robot as narrow as it can be for
-  // its routes. Away from the robot's centre line first (for a first joint about the
-  // vertical, as on pabt's robots: the side the shoulder sits on), then towards it. The joint
-  // turned is the first that turns (a torso lift before it slides).
-  constexpr double step = 0.1;
-  const world::ArmModel& model = sim_.robot().arm(arm);
-  std::size_t turning = 0;
-  while (turning + 1 < model.dof() && model.joints[turning].type == world::JointType::Prismatic)
-    ++turning;
-  const world::JointModel& first = model.joints[turning];
-  const double outward = model.workspace_centre.y() >= 0.0 ? 1.0 : -1.0;
-  const double start = q[arm][turning];
-  world::ArmJoints candidate = q;
-  for (int k = 1; k * step <= first.upper - first.lower; ++k) {
-    for (const double sign : {outward, -outward}) {
-      const double turn = start + sign * k * step;
-      if (turn < first.lower || turn > first.upper) continue;
-      candidate[arm][turning] = turn;
-      if (!sim_.collision_scene().self_collision(candidate)) return candidate;
-    }
-  }
-  return std::nullopt;
-}
+    : sim_(sim),
+      params_(params),
+      rng_(params.seed),
+      query_seeds_(params.seed),
+      checker_(sim, meter_) {}
 
 std::optional<std::size_t> ManipulationContext::arm_index(std::string_view arm) const {
   return sim_.robot().find_arm(arm);
@@ -206,16 +164,16 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
   if (window.min != whole_floor.min || window.max != whole_floor.max)
     search_areas.push_back(whole_floor);
   Stopwatch sw;
-  const PlanningScope planning(*this);
+  const PlanningMeter::Scope planning(meter_);
   std::optional<Route> route;
   // The bodies in `ignore` (the place's object or furniture) may touch the base only near an
   // end of the route that already touches them (it starts next to what it just reached for, or
   // drives onto a place), never on the way: a route through the cube it drives to would push
   // the cube away before the arm gets to it.
-  const world::ArmJoints q = travel_configuration();
+  const world::ArmJoints q = checker_.travel_configuration();
   world::IgnoreSet movers;
   movers.add(world::BodyCategory::Mover);
-  const auto touches = [&](const world::Pose2& p) { return !robot_free(p, q, movers); };
+  const auto touches = [&](const world::Pose2& p) { return !checker_.robot_free(p, q, movers); };
   const bool start_touches = touches(start);
   const bool goal_touches = touches(goal);
   const auto at_an_end = [&](const world::Pose2& p) {
@@ -240,18 +198,19 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
     at_ends.add(world::BodyCategory::Mover);
     if (!attempt.avoid_objects) at_ends.add(world::BodyCategory::Object);
     const BaseValidity valid = [&](const world::Pose2& p) {
-      return robot_free(p, q, on_the_way) || (at_an_end(p) && robot_free(p, q, at_ends));
+      return checker_.robot_free(p, q, on_the_way) ||
+             (at_an_end(p) && checker_.robot_free(p, q, at_ends));
     };
     PlanOptions options;
     options.time_budget = params_.motion_time_budget;
     options.search_checks = params_.motion_search_checks;
-    options.seed = next_query_seed();
+    options.seed = query_seeds_.next();
     // Twice as fine as `path_clear` sweeps the route: both check at discrete poses, and a route
     // checked as coarsely could pass a thin contact (a gripper over a cube) between two of its
     // checks that one of path_clear's then finds: an object "in the way" of a route planned
     // around it.
     options.resolution = 0.5 * params_.path_check_resolution;
-    ++stats_.base_plans;
+    ++meter_.stats().base_plans;
     BasePlan plan = plan_base_path(start, goal, attempt.area, valid, options);
     if (plan.success && grazes_furniture(plan.path, q, at_ends)) {
       // Checked at its resolution the route passed, but swept as the base will drive it, it
@@ -264,24 +223,24 @@ std::optional<Route> ManipulationContext::plan_route(const world::Pose2& goal,
                               std::hypot(p.x - goal.x, p.y - goal.y) < kEndContactRadius;
         return near_end ? valid(p) : clear(p);
       };
-      options.seed = next_query_seed();
-      ++stats_.base_plans;
+      options.seed = query_seeds_.next();
+      ++meter_.stats().base_plans;
       BasePlan wide = plan_base_path(start, goal, attempt.area, kept, options);
       if (wide.success) {
         plan = std::move(wide);
       } else {
-        ++stats_.failed_plans;
-        if (wide.out_of_time) ++stats_.timed_out_plans;
+        ++meter_.stats().failed_plans;
+        if (wide.out_of_time) ++meter_.stats().timed_out_plans;
       }
     }
     if (plan.success) {
       route = Route{goal, plan.path};
       break;
     }
-    ++stats_.failed_plans;
-    if (plan.out_of_time) ++stats_.timed_out_plans;
+    ++meter_.stats().failed_plans;
+    if (plan.out_of_time) ++meter_.stats().timed_out_plans;
   }
-  stats_.planning_cpu_seconds += sw.cpu_seconds();
+  meter_.stats().planning_cpu_seconds += sw.cpu_seconds();
   return route;
 }
 
@@ -324,7 +283,7 @@ std::optional<world::PathBlocker> ManipulationContext::furniture_in_the_way(
   if (path.empty()) return std::nullopt;
   ignore.add(world::BodyCategory::Object);  // path_clear's business, not the route's
   ignore.add(world::BodyCategory::Mover);
-  const world::ArmJoints q = travel_configuration();
+  const world::ArmJoints q = checker_.travel_configuration();
   const world::CollisionScene& scene = sim_.collision_scene();
   // As the base will drive it (and as plan_route sweeps what it found): a join back onto the
   // route, or the rest of one, checked at the planner's spacing could graze a corner between
@@ -400,7 +359,7 @@ std::optional<world::PathBlocker> ManipulationContext::route_blocker(std::string
   // With the arms as they will be on the drive (tucked), not as they are now: an arm still out
   // from a put-down sweeps wider than the robot that drives, and "blocks" the route with a
   // cube it would pass.
-  const world::ArmJoints q = travel_configuration();
+  const world::ArmJoints q = checker_.travel_configuration();
   for (const std::vector<world::Pose2>& path : sweep->paths) {
     if (path.size() < 2) continue;
     if (auto b = sim_.collision_scene().first_base_path_blocker(path, q, sweep->ignore,
@@ -423,7 +382,7 @@ std::vector<world::PathBlocker> ManipulationContext::route_blockers(std::string_
   std::vector<world::PathBlocker> out;
   auto sweep = route_sweep(place);
   if (!sweep) return out;
-  const world::ArmJoints q = travel_configuration();
+  const world::ArmJoints q = checker_.travel_configuration();
   for (const std::vector<world::Pose2>& path : sweep->paths) {
     if (path.size() < 2) continue;
     while (out.size() < limit) {
@@ -464,8 +423,7 @@ std::optional<std::vector<double>> ManipulationContext::solve_ik(std::size_t arm
   // the domain seed alone, not by a running counter.
   options.max_restarts = 8;
   options.rng_seed = params_.seed;
-  ++stats_.ik_queries;
-  if (planning_depth_ > 0) ++stats_.planning_work.ik_solves;
+  meter_.count_ik_solve();
   IkResult r = planner::solve_ik(fk, limits_of(model.arm(arm)), target, options);
   if (!r.success) return std::nullopt;
   return std::move(r.q);
@@ -530,13 +488,13 @@ std::optional<ReachPlan> ManipulationContext::plan_grasp(std::size_t arm, std::s
     const Eigen::Isometry3d tcp = obj * g.object_T_tcp;
     const Eigen::Vector3d approach = tcp.linear().col(2);
     auto q_t = solve_ik(arm, base, tcp.translation(), approach, current);
-    if (!q_t || !arm_config_free(arm, base, *q_t, at_object)) continue;
+    if (!q_t || !checker_.arm_config_free(arm, base, *q_t, at_object)) continue;
     const Eigen::Isometry3d pre = obj * g.object_T_pregrasp;
     auto q_a = solve_ik(arm, base, pre.translation(), approach, *q_t);
-    if (!q_a || !arm_config_free(arm, base, *q_a, near_object)) continue;
+    if (!q_a || !checker_.arm_config_free(arm, base, *q_a, near_object)) continue;
     const Eigen::Vector3d lift = tcp.translation() + Eigen::Vector3d(0, 0, params_.lift_height);
     auto q_r = solve_ik(arm, base, lift, approach, *q_t);
-    if (!q_r || !arm_config_free(arm, base, *q_r, near_object)) continue;
+    if (!q_r || !checker_.arm_config_free(arm, base, *q_r, near_object)) continue;
     return ReachPlan{arm, std::move(*q_a), std::move(*q_t), std::move(*q_r)};
   }
   return std::nullopt;
@@ -598,14 +556,14 @@ std::optional<ReachPlan> ManipulationContext::plan_release(std::size_t arm,
   if (beyond_reach(arm, base, target, 0.0)) return std::nullopt;
   world::IgnoreSet at_target = support_of(sim_, centre - Eigen::Vector3d(0, 0, half_height));
   auto q_t = solve_ik(arm, base, target, approach, current);
-  if ((!q_t || !arm_config_free(arm, base, *q_t, at_target)) && gripper_points_up) {
+  if ((!q_t || !checker_.arm_config_free(arm, base, *q_t, at_target)) && gripper_points_up) {
     // Solved from where the arm is (raised, by a motion stopped short), IK may fold it into
     // the robot; solve once more from the travel pose, where the arm carries objects.
-    q_t = solve_ik(arm, base, target, approach, travel_joints_[arm]);
+    q_t = solve_ik(arm, base, target, approach, checker_.travel_joints(arm));
   }
-  if (!q_t || !arm_config_free(arm, base, *q_t, at_target)) return std::nullopt;
+  if (!q_t || !checker_.arm_config_free(arm, base, *q_t, at_target)) return std::nullopt;
   auto q_a = solve_ik(arm, base, target - approach * params_.pregrasp_distance, approach, *q_t);
-  if (!q_a || !arm_config_free(arm, base, *q_a, {})) return std::nullopt;
+  if (!q_a || !checker_.arm_config_free(arm, base, *q_a, {})) return std::nullopt;
   auto q_r =
       solve_ik(arm, base, target + Eigen::Vector3d(0, 0, params_.lift_height), approach, *q_t);
   if (!q_r) return std::nullopt;
@@ -736,7 +694,7 @@ bool ManipulationContext::route_passes_release(const Route& route, std::size_t a
                                                const Eigen::Vector3d& point) const {
   const auto held = sim_.held_object(sim_.robot().arm(arm).name);
   if (!held || route.path.size() < 2) return false;
-  const double clearance = footprint_radius(sim_.robot(), travel_configuration()) +
+  const double clearance = footprint_radius(sim_.robot(), checker_.travel_configuration()) +
                            object_reach(sim_.object_spec(*held).shape);
   const world::Pose2 at{point.x(), point.y(), 0.0};
   // Nearer than the goal itself is, by a margin that the goal's own approach (its last segment
@@ -757,8 +715,10 @@ BaseGoals ManipulationContext::sample_base_poses(std::size_t arm, std::string_vi
   world::IgnoreSet ignore;
   ignore.add(world::BodyCategory::Mover);
   // The base must not stand on the object it reaches for (it would push it away on arrival).
-  const world::ArmJoints q = travel_configuration();
-  const BaseValidity free = [&](const world::Pose2& p) { return robot_free(p, q, ignore); };
+  const world::ArmJoints q = checker_.travel_configuration();
+  const BaseValidity free = [&](const world::Pose2& p) {
+    return checker_.robot_free(p, q, ignore);
+  };
   const bool is_object = sim_.object_exists(place);
   // An object is held through a fallback over its grasp families (Pick, then PickSide): a base
   // pose from which both reach keeps that fallback alive when one grasp fails, so such poses
@@ -788,11 +748,11 @@ BaseGoals ManipulationContext::sample_base_poses(std::size_t arm, std::string_vi
   options.count = count;
   options.max_tries = static_cast<std::size_t>(params_.base_pose_tries);
   Stopwatch sw;
-  const PlanningScope planning(*this);
+  const PlanningMeter::Scope planning(meter_);
   // Movers are left out of the reach tests, as they are of the base's validity and the routes:
   // a cart standing over the place now does not make it unreachable for good. `path_clear`
   // sees it there, and the tree waits for it to leave.
-  const MoversIgnored movers_ignored(*this);
+  const RobotChecker::MoversIgnored movers_ignored(checker_);
   // The search for a pose from which both families reach gets a third of the tries: when it
   // finds none in those, there is seldom one (a can too low for side grasps), and each of its
   // tries costs two grasp tests. It looks on the robot's side only: a pose from which one
@@ -814,7 +774,7 @@ BaseGoals ManipulationContext::sample_base_poses(std::size_t arm, std::string_vi
     // the place being unreachable.
     samples = planner::sample_base_poses(*point, free, reach, rng_, options);
   }
-  stats_.planning_cpu_seconds += sw.cpu_seconds();
+  meter_.stats().planning_cpu_seconds += sw.cpu_seconds();
   BaseGoals out;
   out.every_grasp_family = every_family && !samples.values.empty();
   for (const auto& s : samples.values)
@@ -836,33 +796,6 @@ bool ManipulationContext::ignore_movable_objects(std::string_view place,
     any = true;
   }
   return any;
-}
-
-// ---- validity -----------------------------------------------------------------------------
-
-bool ManipulationContext::arm_config_free(std::size_t arm, const world::Pose2& base,
-                                          std::span<const double> q,
-                                          const world::IgnoreSet& ignore) {
-  count_collision_check();
-  world::ArmJoints all = sim_.joints();
-  all[arm].assign(q.begin(), q.end());
-  if (movers_ignored_ == 0)
-    return !sim_.collision_scene().arm_config_collision(arm, base, all, ignore);
-  world::IgnoreSet without_movers = ignore;
-  without_movers.add(world::BodyCategory::Mover);
-  return !sim_.collision_scene().arm_config_collision(arm, base, all, without_movers);
-}
-
-bool ManipulationContext::robot_free(const world::Pose2& base, const world::ArmJoints& q,
-                                     const world::IgnoreSet& ignore) {
-  count_collision_check();
-  // Held objects move with their grippers in this query (world/collision_scene.hpp).
-  return sim_.collision_scene().robot_config_free(base, q, ignore);
-}
-
-bool ManipulationContext::base_pose_free(const world::Pose2& pose, const world::IgnoreSet& ignore) {
-  count_collision_check();
-  return sim_.collision_scene().base_pose_free(pose, ignore);
 }
 
 std::vector<std::vector<double>> ManipulationContext::arm_path(std::size_t arm,
@@ -888,28 +821,28 @@ std::vector<std::vector<double>> ManipulationContext::arm_path(std::size_t arm,
     const double f = static_cast<double>(s) / steps;
     for (std::size_t i = 0; i < q.size(); ++i)
       q[i] = from[i] + f * (to[i] - from[i]);
-    straight = arm_config_free(arm, base, q, ignore);
+    straight = checker_.arm_config_free(arm, base, q, ignore);
   }
   if (straight) {
     return {std::vector<double>(from.begin(), from.end()),
             std::vector<double>(to.begin(), to.end())};
   }
   Stopwatch sw;
-  const PlanningScope planning(*this);
+  const PlanningMeter::Scope planning(meter_);
   PlanOptions options;
   options.time_budget = params_.motion_time_budget;
   options.search_checks = params_.motion_search_checks;
-  options.seed = next_query_seed();
+  options.seed = query_seeds_.next();
   options.resolution = check_resolution;
-  ++stats_.arm_plans;
+  ++meter_.stats().arm_plans;
   const ArmValidity valid = [&](std::span<const double> qq) {
-    return arm_config_free(arm, base, qq, ignore);
+    return checker_.arm_config_free(arm, base, qq, ignore);
   };
   ArmPlan plan = plan_arm_path(from, to, limits_of(sim_.robot().arm(arm)), valid, options);
-  stats_.planning_cpu_seconds += sw.cpu_seconds();
+  meter_.stats().planning_cpu_seconds += sw.cpu_seconds();
   if (!plan.success) {
-    ++stats_.failed_plans;
-    if (plan.out_of_time) ++stats_.timed_out_plans;
+    ++meter_.stats().failed_plans;
+    if (plan.out_of_time) ++meter_.stats().timed_out_plans;
     if (why_not != nullptr) {
       world::ArmJoints q = sim_.joints();
       auto hit = [&](std::span<const double> at) {
@@ -927,15 +860,6 @@ std::vector<std::vector<double>> ManipulationContext::arm_path(std::size_t arm,
     return {};
   }
   return std::move(plan.path);
-}
-
-std::uint32_t ManipulationContext::next_query_seed() {
-  // SplitMix64 of (domain seed, counter): well spread, never 0.
-  std::uint64_t z = params_.seed + 0x9e3779b97f4a7c15ULL * (++query_counter_);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
-  return static_cast<std::uint32_t>(z | 1u);
 }
 
 }  // namespace pabt::planner::manipulation

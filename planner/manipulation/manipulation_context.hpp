@@ -12,8 +12,10 @@
 #include <Eigen/Geometry>
 
 #include "planner/manipulation/domain_params.hpp"
-#include "planner/manipulation/motion_stats.hpp"
 #include "planner/manipulation/places.hpp"
+#include "planner/manipulation/planning_meter.hpp"
+#include "planner/manipulation/query_seeds.hpp"
+#include "planner/manipulation/robot_checker.hpp"
 #include "world/collision_scene.hpp"
 #include "world/pose.hpp"
 #include "world/simulation.hpp"
@@ -83,47 +85,15 @@ class ManipulationContext {
   std::mt19937_64& rng() { return rng_; }
   PlaceRegistry& places() { return places_; }
   const PlaceRegistry& places() const { return places_; }
-  MotionStats& stats() { return stats_; }
-  const MotionStats& stats() const { return stats_; }
-
-  /// While one lives, the context's collision checks and IK solves count as planning work
-  /// (`MotionStats::planning_work`). Scopes nest: a
-  /// refinement's scope and the motion queries inside it count each query once. What is
-  /// queried outside every scope (conditions ticked, actions checking as they run) is not
-  /// planning, as it is not in the planning CPU time either.
-  class PlanningScope {
-   public:
-    explicit PlanningScope(ManipulationContext& ctx) : ctx_(ctx) { ++ctx_.planning_depth_; }
-    ~PlanningScope() { --ctx_.planning_depth_; }
-    PlanningScope(const PlanningScope&) = delete;
-    PlanningScope& operator=(const PlanningScope&) = delete;
-
-   private:
-    ManipulationContext& ctx_;
-  };
-
-  /// While one lives, the context's arm checks (`arm_config_free`, and so the reach tests of
-  /// `plan_grasp` and `plan_release`) leave movers out: for sampling what stays valid after a
-  /// mover has passed. Scopes nest.
-  class MoversIgnored {
-   public:
-    explicit MoversIgnored(ManipulationContext& ctx) : ctx_(ctx) { ++ctx_.movers_ignored_; }
-    ~MoversIgnored() { --ctx_.movers_ignored_; }
-    MoversIgnored(const MoversIgnored&) = delete;
-    MoversIgnored& operator=(const MoversIgnored&) = delete;
-
-   private:
-    ManipulationContext& ctx_;
-  };
+  /// The planning-work meter: `PlanningMeter::Scope`s opened on it make queries planning.
+  PlanningMeter& meter() { return meter_; }
+  MotionStats& stats() { return meter_.stats(); }
+  const MotionStats& stats() const { return meter_.stats(); }
+  /// The whole-robot validity checks, and the robot's travel configuration.
+  RobotChecker& checker() { return checker_; }
+  const RobotChecker& checker() const { return checker_; }
 
   std::optional<std::size_t> arm_index(std::string_view arm) const;
-  /// What the robot looks like while it drives: every working arm in its travel
-  /// configuration (its start configuration: the base actions tuck the arms first), a broken
-  /// arm where it stopped. When the broken arm is in the way of another arm's travel
-  /// configuration (or of what that arm holds), that arm travels turned away from it on its
-  /// first joint. Base poses and routes are checked with it, and arms tuck to it.
-  world::ArmJoints travel_configuration() const;
-
   /// The world point a place stands for now (an object's centre, a region's centre at its
   /// floor, a placement's centre, the charger on the floor); nullopt for an unknown place or a
   /// removed object.
@@ -238,19 +208,8 @@ class ManipulationContext {
   bool route_passes_release(const Route& route, std::size_t arm,
                             const Eigen::Vector3d& point) const;
 
-  // ---- validity ---------------------------------------------------------------------------
+  // ---- arm motion --------------------------------------------------------------------------
 
-  /// Arm `arm` at `q`, on the base at `base`, hits nothing apart from `ignore`: neither the
-  /// world nor the rest of the robot (the other arms as they are now). What the base and the
-  /// other arms touch is not its business: they do not move with this arm, and an arm halted
-  /// on the floor must not keep another from moving.
-  bool arm_config_free(std::size_t arm, const world::Pose2& base, std::span<const double> q,
-                       const world::IgnoreSet& ignore);
-  /// The robot at `base` with joints `q` hits nothing apart from `ignore` (and what it holds).
-  bool robot_free(const world::Pose2& base, const world::ArmJoints& q,
-                  const world::IgnoreSet& ignore);
-  /// The base alone at `pose` hits nothing apart from `ignore`.
-  bool base_pose_free(const world::Pose2& pose, const world::IgnoreSet& ignore);
   /// Joint-space path from `from` to `to` for `arm` at the current base: the straight line
   /// when it is free, else an OMPL plan; empty when neither works, with `why_not` saying
   /// what is in the way.
@@ -258,10 +217,6 @@ class ManipulationContext {
                                             std::span<const double> to,
                                             const world::IgnoreSet& ignore,
                                             std::string* why_not = nullptr);
-
-  /// A seed for one motion query: the domain seed mixed with a running counter, so queries
-  /// differ from each other but a run repeats exactly.
-  std::uint32_t next_query_seed();
 
  private:
   /// What `path_clear` sweeps for `place`: the leg from the base to the rest of its route and
@@ -272,10 +227,6 @@ class ManipulationContext {
     world::IgnoreSet ignore;
   };
   std::optional<RouteSweep> route_sweep(std::string_view place) const;
-  /// `q` with arm `arm` turned on its first joint, by the smallest multiple of 0.1 rad within
-  /// its limits, until the robot no longer touches itself; nullopt when no turn clears it.
-  std::optional<world::ArmJoints> turned_clear_of_the_robot(std::size_t arm,
-                                                            const world::ArmJoints& q) const;
   /// A route bound to `place` for every grasp family of `arm`, to an object that has not moved
   /// since.
   bool bound_for_every_grasp_family(std::size_t arm, std::string_view place,
@@ -285,11 +236,6 @@ class ManipulationContext {
   /// apart from `ignore` and what it touches at the path's start.
   bool grazes_furniture(std::span<const world::Pose2> path, const world::ArmJoints& q,
                         world::IgnoreSet ignore) const;
-  /// Counts one configuration checked against the world as planning work, inside a
-  /// `PlanningScope` only: conditions ticked and actions checking as they run are not planning.
-  void count_collision_check() {
-    if (planning_depth_ > 0) ++stats_.planning_work.collision_checks;
-  }
 
   struct ReachCacheEntry {
     world::Pose2 base;
@@ -313,11 +259,9 @@ class ManipulationContext {
   void note_failure_here(const std::string& key);
   int failures_here(std::string_view key) const;
   std::map<std::string, std::vector<PoseFailures>, std::less<>> failures_by_pose_;
-  world::ArmJoints travel_joints_;
-  MotionStats stats_;
-  int planning_depth_ = 0;  ///< open `PlanningScope`s
-  int movers_ignored_ = 0;  ///< open `MoversIgnored` scopes
-  std::uint32_t query_counter_ = 0;
+  PlanningMeter meter_;
+  QuerySeeds query_seeds_;
+  RobotChecker checker_;
 };
 
 }  // namespace pabt::planner::manipulation

@@ -363,7 +363,7 @@ ActionTemplate push_aside(ManipulationContext& ctx) {
               const world::Pose2 pose{start.x(), start.y(), std::atan2(push_dir.y(), push_dir.x())};
               world::IgnoreSet ignore{b->body};
               ignore.add(world::BodyCategory::Mover);
-              if (!ctx.base_pose_free(pose, ignore)) continue;
+              if (!ctx.checker().base_pose_free(pose, ignore)) continue;
               const std::string name = ctx.places().bind(
                   Place{PlaceKind::BasePose, "", b->body, Eigen::Isometry3d::Identity(), pose},
                   "push(" + b->body + ")", true);

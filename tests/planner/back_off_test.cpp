@@ -45,7 +45,7 @@ struct BackOff : ::testing::Test {
   }
   bool tuck_touches(const world::Pose2& at) {
     return sim->collision_scene()
-        .arm_config_collision(0, at, ctx->travel_configuration())
+        .arm_config_collision(0, at, ctx->checker().travel_configuration())
         .has_value();
   }
   world::SceneSpec spec;

@@ -181,18 +181,19 @@ TEST_F(DomainFixture, GeometricQueriesCountAsPlanningWorkOnlyInsideAPlanningScop
   // each query counts once.
   const world::Pose2 here = sim.base_pose();
   {
-    const ManipulationContext::PlanningScope refinement(ctx);
-    EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));
+    const PlanningMeter::Scope refinement(ctx.meter());
+    EXPECT_TRUE(ctx.checker().robot_free(here, sim.joints(), {}));
     EXPECT_EQ(stats.planning_work.collision_checks, checks + 1);
     {
-      const ManipulationContext::PlanningScope motion_query(ctx);
-      EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));
+      const PlanningMeter::Scope motion_query(ctx.meter());
+      EXPECT_TRUE(ctx.checker().robot_free(here, sim.joints(), {}));
     }
     EXPECT_EQ(stats.planning_work.collision_checks, checks + 2);
-    EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));  // the inner scope closed, not this one
+    EXPECT_TRUE(
+        ctx.checker().robot_free(here, sim.joints(), {}));  // the inner scope closed, not this one
     EXPECT_EQ(stats.planning_work.collision_checks, checks + 3);
   }
-  EXPECT_TRUE(ctx.robot_free(here, sim.joints(), {}));  // every scope has closed
+  EXPECT_TRUE(ctx.checker().robot_free(here, sim.joints(), {}));  // every scope has closed
   EXPECT_EQ(stats.planning_work.collision_checks, checks + 3);
   EXPECT_EQ(stats.planning_work.ik_solves, ik);
 }
@@ -488,7 +489,7 @@ TEST(MoveAside, EveryObjectOnTheRouteGetsAWayGuardedByBlocks) {
 TEST(RouteClearance, CoversTheFootprintTheObjectAndTheResumeDistance) {
   world::Simulation sim{scene()};
   ManipulationContext ctx{sim, DomainParams{}};
-  const double footprint = footprint_radius(sim.robot(), ctx.travel_configuration());
+  const double footprint = footprint_radius(sim.robot(), ctx.checker().travel_configuration());
   // The base is a 0.5 m square: half its diagonal, 0.354 m, at least; the tucked arm stays
   // over it.
   EXPECT_GE(footprint, 0.353);
@@ -745,7 +746,7 @@ TEST(PutDown, TucksEveryArmBeforeItsShortDrive) {
   EXPECT_GE(world::planar_distance(sim.base_pose(), {0.0, 0.0, 0.0}), 0.5) << "it drove first";
   ASSERT_TRUE(left_when_driving.has_value());
   for (std::size_t i = 0; i < travel.size(); ++i)
-    EXPECT_NEAR((*left_when_driving)[i], ctx.travel_configuration()[0][i], 1e-3)
+    EXPECT_NEAR((*left_when_driving)[i], ctx.checker().travel_configuration()[0][i], 1e-3)
         << "left joint " << i;
 }
 
@@ -791,7 +792,7 @@ TEST(BrokenArm, TheOtherArmTravelsTurnedAwayFromItWhenItStoppedWhereThatArmTucks
   ASSERT_TRUE(sim.collision_scene().self_collision(tucked).has_value())
       << "the cube in the right hand, tucked, would touch the broken left arm";
 
-  const world::ArmJoints q = ctx.travel_configuration();
+  const world::ArmJoints q = ctx.checker().travel_configuration();
   EXPECT_EQ(q[0], sim.joint_positions("left")) << "the broken arm where it stopped";
   EXPECT_LT(q[1][0], travel[0]) << "the right arm turned outward, away from the left arm";
   for (std::size_t j = 1; j < travel.size(); ++j)
