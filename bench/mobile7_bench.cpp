@@ -121,7 +121,7 @@ void BM_Mobile7_BaseRoute(benchmark::State& state) {
                                  {3.3, 2.4, 0.0},
                                  {-3.3, -2.4, std::numbers::pi}};
   run_timed(state, [&](std::size_t i) {
-    return ctx.plan_route(goals[i % goals.size()], IgnoreSet{}).has_value();
+    return ctx.routes().plan_route(goals[i % goals.size()], IgnoreSet{}).has_value();
   });
 }
 BENCHMARK(BM_Mobile7_BaseRoute)->Unit(benchmark::kMillisecond)->Iterations(40);
@@ -138,7 +138,7 @@ void BM_Mobile7_IkTopDown(benchmark::State& state) {
     const double u = std::sin(static_cast<double>(i) * 12.9898) * 0.5 + 0.5;
     const double v = std::sin(static_cast<double>(i) * 78.233) * 0.5 + 0.5;
     const Eigen::Vector3d target(-1.8 + 0.6 * u, 2.15 + 0.15 * v, 0.745);
-    return ctx.solve_ik(0, base, target, Eigen::Vector3d(0, 0, -1), seed).has_value();
+    return ctx.reach().solve_ik(0, base, target, Eigen::Vector3d(0, 0, -1), seed).has_value();
   });
 }
 BENCHMARK(BM_Mobile7_IkTopDown)->Unit(benchmark::kMillisecond)->Iterations(400);

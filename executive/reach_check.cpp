@@ -36,7 +36,7 @@ planner::manipulation::DomainParams check_params() {
 
 bool some_arm_reaches(ManipulationContext& ctx, const std::string& place) {
   for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a)
-    if (!ctx.sample_base_poses(a, place, 1).poses.empty()) return true;
+    if (!ctx.binder().sample_base_poses(a, place, 1).poses.empty()) return true;
   return false;
 }
 

@@ -210,7 +210,7 @@ void WorldRecorder::before_tick() {
 void WorldRecorder::end_tick() {
   if (!trace_.enabled()) return;
   for (const std::string& place : started_drives_) {
-    const planner::manipulation::Route* r = ctx_.route(place);
+    const planner::manipulation::Route* r = ctx_.routes().route(place);
     if (r == nullptr) continue;
     Json path = Json::array();
     for (const world::Pose2& p : r->path)
@@ -294,7 +294,7 @@ namespace {
 // makes when it is ticked.
 std::string why_path_blocked(const std::string& place,
                              planner::manipulation::ManipulationContext& ctx) {
-  const auto b = ctx.route_blocker(place);
+  const auto b = ctx.routes().route_blocker(place);
   if (!b) return {};
   if (b->body.empty()) return "no route to " + place + " has been bound";
   const bool mover = b->category == world::BodyCategory::Mover;

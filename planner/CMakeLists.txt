@@ -35,6 +35,10 @@ add_library(pabt_manipulation
   manipulation/manipulation_context.cpp
   manipulation/manipulation_domain.cpp
   manipulation/robot_checker.cpp
+  manipulation/route_book.cpp
+  manipulation/reach_planner.cpp
+  manipulation/route_binder.cpp
+  manipulation/place_geometry.cpp
   manipulation/mover_checks.cpp
   manipulation/places.cpp
   manipulation/wait_ledger.cpp

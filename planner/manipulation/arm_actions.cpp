@@ -47,7 +47,7 @@ WorldAction::Step plan_release_at(ManipulationContext& ctx, std::size_t arm,
     }
     const auto c = centre();
     if (!c) return StepResult::fail("no free spot to put '" + object + "' down within reach");
-    *plan = ctx.plan_release(arm, *c, ctx.sim().base_pose());
+    *plan = ctx.reach().plan_release(arm, *c, ctx.sim().base_pose());
     return *plan ? StepResult::done()
                  : StepResult::fail("cannot reach the placement of '" + object + "' from here");
   };
@@ -70,9 +70,9 @@ std::vector<WorldAction::Step> PickAction::script() {
     if (const auto holder = ctx_.sim().holding_arm(object_); holder) {
       return StepResult::fail("'" + *holder + "' holds '" + object_ + "'");
     }
-    *plan = ctx_.plan_grasp(arm_, object_, ctx_.sim().base_pose(), family_, skip_);
+    *plan = ctx_.reach().plan_grasp(arm_, object_, ctx_.sim().base_pose(), family_, skip_);
     if (!*plan && skip_ > 0)
-      *plan = ctx_.plan_grasp(arm_, object_, ctx_.sim().base_pose(), family_);
+      *plan = ctx_.reach().plan_grasp(arm_, object_, ctx_.sim().base_pose(), family_);
     return *plan ? StepResult::done()
                  : StepResult::fail("no reachable grasp of '" + object_ + "' from here");
   });
@@ -137,11 +137,11 @@ bool PlaceAction::resample() {
 }
 
 void PickAction::on_attempt_failed() {
-  ctx_.note_failed_reach(ctx_.sim().robot().arm(arm_).name, object_);
+  ctx_.reach().note_failed_reach(ctx_.sim().robot().arm(arm_).name, object_);
 }
 
 void PlaceAction::on_attempt_failed() {
-  ctx_.note_failed_reach(ctx_.sim().robot().arm(arm_).name, placement_);
+  ctx_.reach().note_failed_reach(ctx_.sim().robot().arm(arm_).name, placement_);
 }
 
 bool PlaceAction::samples_decide(const Literal& literal) const {
@@ -178,9 +178,10 @@ std::optional<Eigen::Vector3d> PutDownAction::free_spot(const world::Pose2& base
                       ctx_.sim().object_spec(object_).shape, ctx_.params().route_reuse_distance));
   const PlacementValidity ok = [&](const world::Shape& shape, const Eigen::Isometry3d& pose) {
     const Eigen::Vector2d at = pose.translation().head<2>();
-    return (at - base.position()).norm() >= 0.4 && ctx_.distance_to_routes(at) >= clearance &&
-           (!also_clear_ || also_clear_(at)) && scene.shape_free(shape, pose, ignore) &&
-           ctx_.plan_release(arm_, pose.translation(), base).has_value();
+    return (at - base.position()).norm() >= 0.4 &&
+           ctx_.routes().distance_to_routes(at) >= clearance && (!also_clear_ || also_clear_(at)) &&
+           scene.shape_free(shape, pose, ignore) &&
+           ctx_.reach().plan_release(arm_, pose.translation(), base).has_value();
   };
   PlacementOptions options;
   options.support_height = 0.0;
@@ -210,7 +211,7 @@ std::optional<Route> PutDownAction::detour_to_a_free_spot() {
                             here.theta};
     if (!ctx_.checker().robot_free(pose, tucked, movers)) continue;
     if (!free_spot(pose)) continue;
-    if (auto route = ctx_.plan_route(pose, {})) return route;
+    if (auto route = ctx_.routes().plan_route(pose, {})) return route;
   }
   return std::nullopt;
 }
@@ -223,11 +224,12 @@ std::vector<WorldAction::Step> PutDownAction::script() {
     detour->reset();
     const std::string none =
         "no free spot to put '" + object_ + "' down within reach, here or a short drive away";
-    if (ctx_.put_down_refuted_here(object_)) return StepResult::fail(none + " (searched before)");
+    if (ctx_.reach().put_down_refuted_here(object_))
+      return StepResult::fail(none + " (searched before)");
     if (free_spot(ctx_.sim().base_pose())) return StepResult::done();
     *detour = detour_to_a_free_spot();
     if (detour->has_value()) return StepResult::done();
-    ctx_.note_failed_put_down(object_);
+    ctx_.reach().note_failed_put_down(object_);
     return StepResult::fail(none);
   });
   // The drive's route was planned with every arm tucked: tuck them all, not only this one.

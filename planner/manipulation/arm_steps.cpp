@@ -20,7 +20,7 @@ WorldAction::Step move_to(ManipulationContext& ctx, std::size_t arm,
       longest = std::max(longest, std::abs(goal[i] - from[i]));
     if (longest < 1e-3) return WorldAction::StepResult::done();
     std::string why;
-    std::vector<std::vector<double>> path = ctx.arm_path(arm, from, goal, ignore, &why);
+    std::vector<std::vector<double>> path = ctx.reach().arm_path(arm, from, goal, ignore, &why);
     if (path.empty()) {
       return WorldAction::StepResult::fail("'" + arm_name(ctx, arm) + "' cannot move: " + why);
     }
@@ -49,11 +49,11 @@ WorldAction::Step lift_clear(ManipulationContext& ctx, std::size_t arm) {
     if (!touches) return WorldAction::StepResult::done();
     const Eigen::Isometry3d tcp = sim.tcp_pose(name);
     const Eigen::Vector3d up = tcp.translation() + Eigen::Vector3d(0, 0, ctx.params().lift_height);
-    const auto q =
-        ctx.solve_ik(arm, sim.base_pose(), up, tcp.linear().col(0), sim.joint_positions(name));
+    const auto q = ctx.reach().solve_ik(arm, sim.base_pose(), up, tcp.linear().col(0),
+                                        sim.joint_positions(name));
     if (!q) return WorldAction::StepResult::done();  // let the tuck try from here
     std::vector<std::vector<double>> path =
-        ctx.arm_path(arm, sim.joint_positions(name), *q, touching);
+        ctx.reach().arm_path(arm, sim.joint_positions(name), *q, touching);
     if (path.size() < 2) return WorldAction::StepResult::done();
     path.erase(path.begin());
     return WorldAction::StepResult::issued(

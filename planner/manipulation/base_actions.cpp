@@ -52,38 +52,38 @@ WorldAction::StepResult drive(ManipulationContext& ctx, std::vector<world::Pose2
 }
 
 bool MoveToAction::resample() {
-  return ctx_.bind_route(arm_, place_);
+  return ctx_.binder().bind_route(arm_, place_);
 }
 
 std::vector<WorldAction::Step> MoveToAction::script() {
   std::vector<Step> steps;
   append_tuck(steps, ctx_);
   steps.push_back([this] {
-    const Route* route = ctx_.route(place_);
+    const Route* route = ctx_.routes().route(place_);
     const auto point = ctx_.place_point(place_);
     if (route != nullptr && point && (*point - route->target).norm() > Route::kTargetMoved) {
       std::string why;  // the target moved: bind a goal near where it is now
-      if (!ctx_.bind_route(arm_, place_, &why)) return StepResult::fail(why);
-      route = ctx_.route(place_);
+      if (!ctx_.binder().bind_route(arm_, place_, &why)) return StepResult::fail(why);
+      route = ctx_.routes().route(place_);
     }
     if (route == nullptr) return StepResult::fail("no route to '" + place_ + "' was bound");
-    std::vector<world::Pose2> rest = ctx_.remaining_route(*route);
+    std::vector<world::Pose2> rest = ctx_.routes().remaining_route(*route);
     // Re-plan to the same goal when the robot wandered off the route, and when the way back
     // onto it runs into furniture: from a pose beside a doorway, turned away from it, the
     // straight join to the next waypoint swept the doorway's wall (blocking_cube, seed 27
     // with base poses drawn on the robot's side first), and the robot stood stuck against it.
     const world::IgnoreSet place_bodies = ctx_.place_bodies(place_);
-    if (rest.empty() || ctx_.furniture_in_the_way(rest, place_bodies)) {
-      auto fresh = ctx_.plan_route(route->goal, place_bodies);
+    if (rest.empty() || ctx_.routes().furniture_in_the_way(rest, place_bodies)) {
+      auto fresh = ctx_.routes().plan_route(route->goal, place_bodies);
       if (!fresh) return StepResult::fail("no route to '" + place_ + "' from here");
       rest = fresh->path;
-      ctx_.set_route(place_, std::move(*fresh));
+      ctx_.routes().set_route(place_, std::move(*fresh));
     }
     return drive(ctx_, std::move(rest));
   });
   steps.push_back([this] {
     const std::string& arm = ctx_.sim().robot().arm(arm_).name;
-    return ctx_.reachable(arm, place_)
+    return ctx_.reach().reachable(arm, place_)
                ? StepResult::done()
                : StepResult::fail("arrived, but '" + arm + "' does not reach '" + place_ + "'");
   });
@@ -104,7 +104,7 @@ std::vector<WorldAction::Step> GoToAction::script() {
     } else {
       return StepResult::fail("unknown place '" + place_ + "'");
     }
-    auto route = ctx_.plan_route(goal, ctx_.place_bodies(place_));
+    auto route = ctx_.routes().plan_route(goal, ctx_.place_bodies(place_));
     if (!route) return StepResult::fail("no route to '" + place_ + "'");
     return drive(ctx_, route->path);
   });
@@ -129,7 +129,7 @@ std::vector<WorldAction::Step> RechargeAction::script() {
 }
 
 bool WaitAction::blocked_by_a_mover_or_nothing() {
-  const auto blocker = ctx_.route_blocker(place_);
+  const auto blocker = ctx_.routes().route_blocker(place_);
   blocked_ = blocker.has_value();
   if (!blocked_ && !blocker_.empty()) waits_->cleared(blocker_);  // it moved on
   if (blocker && !blocker->body.empty()) blocker_ = blocker->body;

@@ -45,6 +45,9 @@ struct DomainParams {
   double arm_joint_speed = 1.2;     ///< rad/s
   double pregrasp_distance = 0.08;  ///< metres back along the approach
   double lift_height = 0.10;        ///< metres above a grasp or placement, after it
+  /// A release approach whose direction rises more steeply than this (its cosine with the
+  /// world's up) is not tried: the arm cannot put an object down from below.
+  double highest_release_approach = 0.1;
   int placement_tries = 300;
   double put_down_clearance = 0.45;  ///< metres kept between a put-down object and any route
   /// Metres between the placement a MakeRoom empties and where it puts the occupant: the base

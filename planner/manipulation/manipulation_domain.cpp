@@ -29,7 +29,7 @@ constexpr std::size_t kMaxBlockersPerRoute = 8;
 // carrying it must not stop halfway).
 bool blocks_route(ManipulationContext& ctx, const std::string& object, const std::string& place) {
   if (ctx.sim().holding_arm(object)) return true;
-  for (const world::PathBlocker& b : ctx.route_blockers(place, kMaxBlockersPerRoute)) {
+  for (const world::PathBlocker& b : ctx.routes().route_blockers(place, kMaxBlockersPerRoute)) {
     if (b.body == object) return true;
   }
   return false;
@@ -56,7 +56,9 @@ void add_predicates(Domain& d, ManipulationContext& ctx) {
       };
     } else if (n == "reachable") {
       def.bind = [&ctx](const Literal& l) {
-        return [&ctx, arm = l.args[0], place = l.args[1]] { return ctx.reachable(arm, place); };
+        return [&ctx, arm = l.args[0], place = l.args[1]] {
+          return ctx.reach().reachable(arm, place);
+        };
       };
     } else if (n == "robot_at") {
       def.bind = [&ctx](const Literal& l) {
@@ -78,7 +80,7 @@ void add_predicates(Domain& d, ManipulationContext& ctx) {
       };
     } else if (n == "path_clear") {
       def.bind = [&ctx](const Literal& l) {
-        return [&ctx, place = l.args[0]] { return !ctx.route_blocker(place).has_value(); };
+        return [&ctx, place = l.args[0]] { return !ctx.routes().route_blocker(place).has_value(); };
       };
     } else if (n == "room_for") {
       def.bind = [&ctx](const Literal& l) {
@@ -143,8 +145,8 @@ ActionTemplate move_to(ManipulationContext& ctx) {
             std::string why_not;
             const auto a = arm_of(ctx, arm, why_not);
             if (!a) return Instances::none(why_not);
-            if (!ctx.bind_route(*a, place, &why_not)) return Instances::none(why_not);
-            const double cost = 1.0 + route_length(*ctx.route(place));
+            if (!ctx.binder().bind_route(*a, place, &why_not)) return Instances::none(why_not);
+            const double cost = 1.0 + route_length(*ctx.routes().route(place));
             return std::vector{
                 ActionInstance{.name = "MoveTo(" + arm + ", " + place + ")",
                                .template_name = "MoveTo",
@@ -287,7 +289,7 @@ ActionTemplate put_down(ManipulationContext& ctx) {
 // The object or mover that blocks the route to `place` now, or a reason.
 std::optional<world::PathBlocker> blocker_of(ManipulationContext& ctx, const std::string& place,
                                              std::string& why_not) {
-  auto b = ctx.route_blocker(place);
+  auto b = ctx.routes().route_blocker(place);
   if (!b) {
     why_not = "the way to '" + place + "' is clear";
   } else if (b->body.empty()) {
@@ -309,7 +311,8 @@ ActionTemplate move_aside(ManipulationContext& ctx) {
             if (!blocker_of(ctx, place, why_not)) return Instances::none(why_not);
             std::vector<ActionInstance> out;
             std::size_t k = 0;
-            for (const world::PathBlocker& b : ctx.route_blockers(place, kMaxBlockersPerRoute)) {
+            for (const world::PathBlocker& b :
+                 ctx.routes().route_blockers(place, kMaxBlockersPerRoute)) {
               if (b.category != world::BodyCategory::Object) continue;
               for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
                 const std::string& arm = ctx.sim().robot().arm(a).name;
@@ -350,7 +353,7 @@ ActionTemplate push_aside(ManipulationContext& ctx) {
                                      "' is not one)");
             }
             // Push across the route: start beside the ball on one side, drive through it.
-            const Route* route = ctx.route(place);
+            const Route* route = ctx.routes().route(place);
             const std::size_t seg = std::min(b->segment, route->path.size() - 2);
             const Eigen::Vector2d along =
                 (route->path[seg + 1].position() - route->path[seg].position()).normalized();

@@ -14,6 +14,7 @@ add_library(pabt_motion STATIC
   ../sampling/base_pose_sampler.cpp
   ../sampling/grasp_sampler.cpp
   ../sampling/placement_sampler.cpp
+  ../sampling/release_approach.cpp
 )
 target_include_directories(pabt_motion PUBLIC $<BUILD_INTERFACE:${PABT_SOURCE_ROOT}>)
 target_link_libraries(pabt_motion PUBLIC Eigen3::Eigen

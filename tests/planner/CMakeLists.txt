@@ -41,4 +41,5 @@ pabt_add_unit_tests(pabt_motion_tests LAYER planner
     ik_solver_test.cpp
     ompl_messages_test.cpp
     placement_sampler_test.cpp
+    release_approach_test.cpp
   LIBS pabt_motion_scene)

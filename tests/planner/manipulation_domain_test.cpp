@@ -107,14 +107,14 @@ TEST_F(DomainFixture, AReachBeyondTheArmsLengthFailsWithoutIk) {
   const world::Pose2 at_cube{0.45 - 0.6, 0.4, 0.0};   // the cube 0.6 m ahead: in reach
   const world::Pose2 too_far{0.45 - 0.95, 0.4, 0.0};  // 0.95 m ahead: 0.94 m from the shoulder
   const Eigen::Vector3d cube = sim.object_pose("cube").translation();
-  EXPECT_FALSE(ctx.beyond_reach(0, at_cube, cube, 0.0));
-  EXPECT_TRUE(ctx.beyond_reach(0, too_far, cube, 0.0));
-  EXPECT_FALSE(ctx.beyond_reach(0, too_far, cube, 0.1)) << "the slack widens the ball";
+  EXPECT_FALSE(ctx.reach().beyond_reach(0, at_cube, cube, 0.0));
+  EXPECT_TRUE(ctx.reach().beyond_reach(0, too_far, cube, 0.0));
+  EXPECT_FALSE(ctx.reach().beyond_reach(0, too_far, cube, 0.1)) << "the slack widens the ball";
 
-  EXPECT_TRUE(ctx.plan_grasp(0, "cube", at_cube).has_value());
+  EXPECT_TRUE(ctx.reach().plan_grasp(0, "cube", at_cube).has_value());
   const std::size_t ik_before = ctx.stats().ik_queries;
-  EXPECT_FALSE(ctx.plan_grasp(0, "cube", too_far).has_value());
-  EXPECT_FALSE(ctx.plan_release(0, cube, too_far).has_value());
+  EXPECT_FALSE(ctx.reach().plan_grasp(0, "cube", too_far).has_value());
+  EXPECT_FALSE(ctx.reach().plan_release(0, cube, too_far).has_value());
   EXPECT_EQ(ctx.stats().ik_queries, ik_before);
 }
 
@@ -149,7 +149,7 @@ TEST_F(DomainFixture, MoveToBindsABasePoseAndARouteThatPathClearChecks) {
   ASSERT_EQ(alts.size(), 1u);
   EXPECT_EQ(alts[0].name, "MoveTo(arm, puck)");
   EXPECT_EQ(alts[0].preconditions.front().to_string(), "path_clear(puck)");
-  const Route* route = ctx.route("puck");
+  const Route* route = ctx.routes().route("puck");
   ASSERT_NE(route, nullptr);
   EXPECT_GE(route->path.size(), 2u);
   EXPECT_LE(world::planar_distance(route->goal, {-2.0, -2.0, 0.0}), 0.85);
@@ -209,7 +209,7 @@ TEST(RouteToAPlace, GoesAroundThePlacesObjectOnTheWay) {
   ManipulationContext ctx{sim, DomainParams{}};
   sim.step(1);
   const world::Pose2 far_side{2.0, 0.0, 0.0};
-  const auto route = ctx.plan_route(far_side, world::IgnoreSet{"cube"});
+  const auto route = ctx.routes().plan_route(far_side, world::IgnoreSet{"cube"});
   ASSERT_TRUE(route.has_value());
   world::IgnoreSet movers;
   movers.add(world::BodyCategory::Mover);
@@ -232,11 +232,11 @@ TEST(GraspFamilies, AnyGraspFindsTheTopDownGraspOfATallCylinderWhenNoSideGraspWo
   ManipulationContext ctx{sim, DomainParams{}};
   sim.step(24);
   const world::Pose2 base = sim.base_pose();
-  ASSERT_FALSE(ctx.plan_grasp(0, "can", base, GraspFamily::Side).has_value())
+  ASSERT_FALSE(ctx.reach().plan_grasp(0, "can", base, GraspFamily::Side).has_value())
       << "the premise: no side grasp of the can from here";
-  ASSERT_TRUE(ctx.plan_grasp(0, "can", base, GraspFamily::TopDown).has_value());
-  EXPECT_TRUE(ctx.plan_grasp(0, "can", base, GraspFamily::Any).has_value());
-  EXPECT_TRUE(ctx.reachable("arm", "can"));
+  ASSERT_TRUE(ctx.reach().plan_grasp(0, "can", base, GraspFamily::TopDown).has_value());
+  EXPECT_TRUE(ctx.reach().plan_grasp(0, "can", base, GraspFamily::Any).has_value());
+  EXPECT_TRUE(ctx.reach().reachable("arm", "can"));
 }
 
 // A grasp plan's target configuration is one the Pick's move to it accepts: touching the object
@@ -265,7 +265,7 @@ TEST(GraspOnATable, TheTargetConfigurationIsFreeForTheMoveToIt) {
     for (double yaw : {-0.3, 0.0, 0.3}) {
       const world::Pose2 base{x, 0.0, yaw};
       for (const GraspFamily family : {GraspFamily::Side, GraspFamily::TopDown}) {
-        const auto plan = ctx.plan_grasp(0, "cube", base, family);
+        const auto plan = ctx.reach().plan_grasp(0, "cube", base, family);
         if (!plan) continue;
         ++grasps;
         world::ArmJoints q = sim.joints();
@@ -302,12 +302,12 @@ TEST(GraspFamilies, TheBasePoseForAnObjectIsOneFromWhichBothFamiliesReach) {
   world::Simulation sim{spec};
   ManipulationContext ctx{sim, DomainParams{}};
   sim.step(24);
-  const BaseGoals goals = ctx.sample_base_poses(0, "bottle", 1);
+  const BaseGoals goals = ctx.binder().sample_base_poses(0, "bottle", 1);
   ASSERT_EQ(goals.poses.size(), 1u);
   EXPECT_TRUE(goals.every_grasp_family);
   const auto& poses = goals.poses;
-  EXPECT_TRUE(ctx.plan_grasp(0, "bottle", poses[0], GraspFamily::TopDown).has_value());
-  EXPECT_TRUE(ctx.plan_grasp(0, "bottle", poses[0], GraspFamily::Side).has_value());
+  EXPECT_TRUE(ctx.reach().plan_grasp(0, "bottle", poses[0], GraspFamily::TopDown).has_value());
+  EXPECT_TRUE(ctx.reach().plan_grasp(0, "bottle", poses[0], GraspFamily::Side).has_value());
 }
 
 // On the way to a base pose chosen so that both grasp families reach, `reachable` asks for
@@ -327,8 +327,8 @@ TEST(GraspFamilies, OnTheWayToAPoseForBothFamiliesOneFamilyIsNotEnough) {
       for (double a = -M_PI; a < M_PI && !top_only; a += M_PI / 12) {
         const world::Pose2 p{-1.0 + r * std::cos(a), 0.3 + r * std::sin(a),
                              world::wrap_angle(a + M_PI)};
-        if (ctx.plan_grasp(0, "bottle", p, GraspFamily::TopDown) &&
-            !ctx.plan_grasp(0, "bottle", p, GraspFamily::Side)) {
+        if (ctx.reach().plan_grasp(0, "bottle", p, GraspFamily::TopDown) &&
+            !ctx.reach().plan_grasp(0, "bottle", p, GraspFamily::Side)) {
           top_only = p;
         }
       }
@@ -340,20 +340,20 @@ TEST(GraspFamilies, OnTheWayToAPoseForBothFamiliesOneFamilyIsNotEnough) {
   world::Simulation sim{spec};
   ManipulationContext ctx{sim, DomainParams{}};
   sim.step(24);
-  EXPECT_TRUE(ctx.reachable("arm", "bottle")) << "no route bound: one family is enough";
-  ASSERT_TRUE(ctx.bind_route(0, "bottle"));
-  const Route* route = ctx.route("bottle");
+  EXPECT_TRUE(ctx.reach().reachable("arm", "bottle")) << "no route bound: one family is enough";
+  ASSERT_TRUE(ctx.binder().bind_route(0, "bottle"));
+  const Route* route = ctx.routes().route("bottle");
   ASSERT_NE(route, nullptr);
   ASSERT_EQ(route->every_grasp_family_arm, std::optional<std::size_t>{0});
   ASSERT_GT(world::planar_distance(route->goal, sim.base_pose()), Route::kAtGoal);
-  EXPECT_FALSE(ctx.reachable("arm", "bottle")) << "on the way to the goal for both families";
+  EXPECT_FALSE(ctx.reach().reachable("arm", "bottle")) << "on the way to the goal for both families";
 
   const world::CommandId drive = sim.follow_base_path(route->path);
   while (sim.command_status(drive).running())
     sim.step();
   ASSERT_TRUE(sim.command_status(drive).succeeded());
   EXPECT_LE(world::planar_distance(route->goal, sim.base_pose()), Route::kAtGoal);
-  EXPECT_TRUE(ctx.reachable("arm", "bottle")) << "at the goal";
+  EXPECT_TRUE(ctx.reach().reachable("arm", "bottle")) << "at the goal";
 }
 
 // The dual-arm robot's arms sit off the base's centre line. An object held tilted (a cube that
@@ -393,7 +393,7 @@ TEST(PlaceApproach, TheOffsetArmPutsDownACubeItHoldsTilted) {
   const Eigen::Vector3d shoulder =
       sim.robot().fk("right", travel, sim.base_pose()).link_poses.front().translation();
   const Eigen::Vector2d out = (cube_centre - shoulder).head<2>().normalized();
-  const auto tilted = ctx.solve_ik(1, sim.base_pose(), cube_centre,
+  const auto tilted = ctx.reach().solve_ik(1, sim.base_pose(), cube_centre,
                                    Eigen::Vector3d(out.x(), out.y(), -1.0).normalized(), travel);
   ASSERT_TRUE(tilted.has_value());
   ASSERT_TRUE(run(sim.follow_arm_path("right", {travel, *tilted})));
@@ -402,7 +402,7 @@ TEST(PlaceApproach, TheOffsetArmPutsDownACubeItHoldsTilted) {
   ASSERT_TRUE(run(sim.close_gripper("right")));
   ASSERT_EQ(sim.held_object("right"), "cube");
 
-  EXPECT_FALSE(ctx.sample_base_poses(1, "spot", 1).poses.empty())
+  EXPECT_FALSE(ctx.binder().sample_base_poses(1, "spot", 1).poses.empty())
       << "no base pose lets the right arm put the tilted cube down at the spot";
 }
 
@@ -410,13 +410,13 @@ TEST_F(DomainFixture, ABallRolledOntoTheRouteBlocksItAndCanBePushedOrCarriedAsid
   ASSERT_FALSE(achievers("in_region(cube, zone)").empty());
   std::string why;
   ASSERT_FALSE(achievers("reachable(arm, zone#1)", &why).empty()) << why;
-  const Route* route = ctx.route("zone#1");
+  const Route* route = ctx.routes().route("zone#1");
   ASSERT_NE(route, nullptr);
   sim.step(1);
   EXPECT_TRUE(holds("path_clear(zone#1)"));
   sim.advance(1.0);  // the ball is rolled onto the way
   EXPECT_FALSE(holds("path_clear(zone#1)"));
-  const auto blocker = ctx.route_blocker("zone#1");
+  const auto blocker = ctx.routes().route_blocker("zone#1");
   ASSERT_TRUE(blocker.has_value());
   EXPECT_EQ(blocker->body, "ball");
   const auto clear = achievers("path_clear(zone#1)");
@@ -460,7 +460,7 @@ TEST(MoveAside, EveryObjectOnTheRouteGetsAWayGuardedByBlocks) {
   sim.advance(1.0);  // the puck is put and the ball rolled onto the way
   ASSERT_FALSE(holds("path_clear(zone#1)"));
 
-  const auto blockers = ctx.route_blockers("zone#1", 8);
+  const auto blockers = ctx.routes().route_blockers("zone#1", 8);
   ASSERT_EQ(blockers.size(), 2u);
   EXPECT_EQ(blockers[0].body, "puck") << "the drive meets the puck first";
   EXPECT_EQ(blockers[1].body, "ball");
@@ -509,7 +509,7 @@ TEST_F(DomainFixture, WaitUntilClearFailsAtOnceWhenAnObjectBlocksTheRoute) {
   ASSERT_FALSE(achievers("in_region(cube, zone)").empty());
   ASSERT_FALSE(achievers("reachable(arm, zone#1)").empty());
   sim.advance(1.0);  // the ball is rolled onto the way
-  ASSERT_EQ(ctx.route_blocker("zone#1").value_or(world::PathBlocker{}).body, "ball");
+  ASSERT_EQ(ctx.routes().route_blocker("zone#1").value_or(world::PathBlocker{}).body, "ball");
   bt::Tree tree{[this] { return sim.time(); }};
   tree.set_root(
       tree.adopt(std::make_unique<WaitAction>(ctx, std::make_shared<WaitLedger>(30.0), "zone#1"),
@@ -554,7 +554,7 @@ TEST(PlaceApproach, ACubeHeldWithTheGripperPointingUpIsPutDownFromAbove) {
   };
   ASSERT_GT(approach_up(sim.joint_positions("arm")), 0.5) << "the gripper points up";
 
-  const auto plan = ctx.plan_release(0, {0.6, 0.3, 0.027}, sim.base_pose());
+  const auto plan = ctx.reach().plan_release(0, {0.6, 0.3, 0.027}, sim.base_pose());
   ASSERT_TRUE(plan.has_value()) << "no release of the cube in front of the robot";
   EXPECT_LT(approach_up(plan->q_target), -0.95) << "the release comes from above";
 }
@@ -645,7 +645,7 @@ void cross_routes_at_the_origin(ManipulationContext& ctx) {
   for (const double heading : {0.0, M_PI / 4, M_PI / 2, 3 * M_PI / 4}) {
     const world::Pose2 a{-3 * std::cos(heading), -3 * std::sin(heading), heading};
     const world::Pose2 b{3 * std::cos(heading), 3 * std::sin(heading), heading};
-    ctx.set_route("way" + std::to_string(heading), Route{b, {a, b}});
+    ctx.routes().set_route("way" + std::to_string(heading), Route{b, {a, b}});
   }
 }
 
@@ -667,7 +667,7 @@ TEST(PutDown, DrivesAShortWayWhenNoFreeSpotIsWithinReach) {
   EXPECT_FALSE(sim.held_object("arm").has_value());
   EXPECT_GE(world::planar_distance(sim.base_pose(), {0.0, 0.0, 0.0}), 0.5) << "it drove first";
   const Eigen::Vector3d cube = sim.object_pose("cube").translation();
-  EXPECT_GE(ctx.distance_to_routes(cube.head<2>()), DomainParams{}.put_down_clearance - 0.05);
+  EXPECT_GE(ctx.routes().distance_to_routes(cube.head<2>()), DomainParams{}.put_down_clearance - 0.05);
 }
 
 // A search for a spot to put down tries hundreds of spots, a short drive away too. Where two
@@ -681,8 +681,8 @@ TEST(PutDown, FailsAtOnceWhereTwoSearchesFoundNoSpot) {
   // Routes every 0.8 m both ways: every spot of the floor lies within 0.4 m of one.
   for (int k = -5; k <= 5; ++k) {
     const double c = 0.8 * k;
-    ctx.set_route("x" + std::to_string(k), Route{{4, c, 0}, {{-4, c, 0}, {4, c, 0}}});
-    ctx.set_route("y" + std::to_string(k),
+    ctx.routes().set_route("x" + std::to_string(k), Route{{4, c, 0}, {{-4, c, 0}, {4, c, 0}}});
+    ctx.routes().set_route("y" + std::to_string(k),
                   Route{{c, 4, M_PI / 2}, {{c, -4, M_PI / 2}, {c, 4, M_PI / 2}}});
   }
   sim.step(24);
@@ -803,7 +803,7 @@ TEST(BrokenArm, TheOtherArmTravelsTurnedAwayFromItWhenItStoppedWhereThatArmTucks
   EXPECT_TRUE(sim.collision_scene().self_collision(less).has_value()) << "by as little as clears";
 
   std::string why;
-  ASSERT_TRUE(ctx.bind_route(1, "zone", &why)) << why;
+  ASSERT_TRUE(ctx.binder().bind_route(1, "zone", &why)) << why;
   bt::Tree tree{[&sim] { return sim.time(); }};
   auto& move = tree.adopt(std::make_unique<MoveToAction>(ctx, 1, "zone"), "MoveTo(right, zone)");
   tree.set_root(move);
@@ -836,12 +836,12 @@ TEST(ResumedRoute, AJoinThatRunsIntoFurnitureIsRePlanned) {
   world::Simulation sim{spec};
   ManipulationContext ctx{sim, DomainParams{}};
   const world::Pose2 goal{1.65, -0.4, 0.0};  // the zone's centre ahead, left, within reach
-  ctx.set_route("goal_zone", Route{goal,
+  ctx.routes().set_route("goal_zone", Route{goal,
                                    {{-2.2, 0.298, 0.0}, {0.639, -0.072, 0.262}, goal},
                                    *ctx.place_point("goal_zone")});
-  const std::vector<world::Pose2> rest = ctx.remaining_route(*ctx.route("goal_zone"));
+  const std::vector<world::Pose2> rest = ctx.routes().remaining_route(*ctx.routes().route("goal_zone"));
   ASSERT_EQ(rest.size(), 3u) << "the robot stands within reach of the route: it is resumed";
-  const auto hit = ctx.furniture_in_the_way(rest, {});
+  const auto hit = ctx.routes().furniture_in_the_way(rest, {});
   ASSERT_TRUE(hit.has_value()) << "the join to the route sweeps the doorway's wall";
   EXPECT_EQ(hit->body, "wall_right");
   EXPECT_EQ(hit->segment, 0u) << "on the join, not on the route as planned";
@@ -853,7 +853,7 @@ TEST(ResumedRoute, AJoinThatRunsIntoFurnitureIsRePlanned) {
   const ActionRun run = tick_until_done(tree, sim, 30.0);
   ASSERT_EQ(status_name(run.last), "SUCCESS") << move.failure_reason();
   EXPECT_LT(world::planar_distance(sim.base_pose(), goal), 0.05);
-  const world::Pose2 start = ctx.route("goal_zone")->path.front();
+  const world::Pose2 start = ctx.routes().route("goal_zone")->path.front();
   EXPECT_LT(world::planar_distance(start, spec.robot.start), 1e-9) << "re-planned from there";
 }
 

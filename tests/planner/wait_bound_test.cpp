@@ -95,7 +95,7 @@ TEST_F(CartOverTheZone, APlaceUnderAParkedMoverIsReachableLaterAndItsWayIsNotCle
   cart_parks();
   std::string why;
   ASSERT_EQ(achievers("reachable(arm, zone#1)", &why).size(), 1u) << why;
-  const auto blocker = ctx.route_blocker("zone#1");
+  const auto blocker = ctx.routes().route_blocker("zone#1");
   ASSERT_TRUE(blocker.has_value());
   EXPECT_EQ(blocker->body, "cart");
   EXPECT_EQ(blocker->category, world::BodyCategory::Mover);
