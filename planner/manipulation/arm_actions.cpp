@@ -164,9 +164,9 @@ std::vector<WorldAction::Step> PlaceAction::script() {
 std::optional<Eigen::Vector3d> PutDownAction::free_spot(const world::Pose2& base) {
   // The floor all around the robot, off its base and clear of its routes: the arm turns, and
   // IK decides what it reaches.
-  constexpr double kReach = 0.85;
+  const double reach = ctx_.params().put_down_reach;
   world::RegionSpec patch{
-      "put-down", {base.x - kReach, base.y - kReach, 0.0}, {base.x + kReach, base.y + kReach, 0.5}};
+      "put-down", {base.x - reach, base.y - reach, 0.0}, {base.x + reach, base.y + reach, 0.5}};
   const world::CollisionScene& scene = ctx_.sim().collision_scene();
   world::IgnoreSet ignore{object_};
   ignore.add(world::BodyCategory::Robot);
@@ -195,8 +195,9 @@ std::optional<Eigen::Vector3d> PutDownAction::free_spot(const world::Pose2& base
 std::optional<Route> PutDownAction::detour_to_a_free_spot() {
   // Base poses on rings around the robot, nearest first, each free (arms tucked), with a free
   // spot from there and a route to it. Few tries: each costs a placement search.
-  constexpr int kTries = 12;
-  constexpr double kMinStep = 0.5, kMaxStep = 1.5;  // metres
+  const int tries = ctx_.params().put_down_detour_tries;
+  const double min_step = ctx_.params().put_down_detour_min_step;  // metres
+  const double max_step = ctx_.params().put_down_detour_max_step;
   const world::Pose2 here = ctx_.sim().base_pose();
   world::IgnoreSet movers;
   movers.add(world::BodyCategory::Mover);
@@ -204,8 +205,8 @@ std::optional<Route> PutDownAction::detour_to_a_free_spot() {
   // travel configuration costs self-collision tests to find.
   const world::ArmJoints tucked = ctx_.checker().travel_configuration();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int i = 0; i < kTries; ++i) {
-    const double step = kMinStep + (kMaxStep - kMinStep) * i / (kTries - 1);
+  for (int i = 0; i < tries; ++i) {
+    const double step = min_step + (max_step - min_step) * i / (tries - 1);
     const double bearing = 2.0 * M_PI * unit(ctx_.rng());
     const world::Pose2 pose{here.x + step * std::cos(bearing), here.y + step * std::sin(bearing),
                             here.theta};

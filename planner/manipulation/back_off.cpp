@@ -16,10 +16,6 @@ constexpr std::array<double, 5> kDirections{std::numbers::pi, 0.75 * std::number
                                             -0.75 * std::numbers::pi, 0.5 * std::numbers::pi,
                                             -0.5 * std::numbers::pi};
 
-// The base controller moves base_speed / step_hz per step (2 mm at the defaults) and refuses a
-// step into a body: a move checked more coarsely could graze a corner between two checks.
-constexpr double kSweepResolution = 0.005;  // metres
-
 }  // namespace
 
 std::optional<world::Pose2> back_off_pose(ManipulationContext& ctx, std::size_t arm) {
@@ -51,7 +47,9 @@ std::optional<world::Pose2> back_off_pose(ManipulationContext& ctx, std::size_t 
       }
       if (scene.arm_config_collision(arm, to, tucked)) continue;
       const std::array<world::Pose2, 2> path{here, to};
-      if (scene.first_base_path_blocker(path, sim.joints(), touching, kSweepResolution)) continue;
+      if (scene.first_base_path_blocker(path, sim.joints(), touching,
+                                        ctx.params().route_sweep_resolution))
+        continue;
       return to;
     }
   }

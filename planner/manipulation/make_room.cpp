@@ -12,9 +12,6 @@ namespace pabt::planner::manipulation {
 
 namespace {
 
-// How many placements ignoring the objects the binding compares by their occupants.
-constexpr std::size_t kRoomCandidates = 8;
-
 // Bodies a check for occupants leaves out: everything but objects, the object to be placed,
 // and what the grippers hold (a lifted occupant is no longer where it stood).
 world::IgnoreSet all_but_resting_objects(ManipulationContext& ctx, const std::string& object) {
@@ -89,7 +86,7 @@ std::optional<Eigen::Isometry3d> sample_placement_making_room(ManipulationContex
   };
   PlacementOptions options;
   options.max_tries = static_cast<std::size_t>(ctx.params().placement_tries);
-  options.count = kRoomCandidates;
+  options.count = ctx.params().make_room_candidates;
   const auto samples = sample_placement(shape, region, fits, ctx.rng(), options);
   if (!samples.found()) {
     if (why_not != nullptr) *why_not = "even with the region emptied: " + samples.failure_reason;

@@ -167,10 +167,8 @@ std::optional<ReachPlan> ReachPlanner::plan_grasp(std::size_t arm, std::string_v
   // table beside a side grasp passed here, then every move to it failed, and the Pick with it.
   const world::IgnoreSet at_object{object, world::kFloorName};
   const world::IgnoreSet near_object{object};
-  // A bound per approach family, not over all candidates: a tall object lists its eight side
-  // grasps first, and a bound over all of them never got to the top-down ones (an upright
-  // cylinder that the arm can only take from above was "out of reach" from everywhere).
-  constexpr int kTriesPerFamily = 6;
+  // A bound per approach family, not over all candidates (`DomainParams::grasp_tries_per_family`):
+  // an upright cylinder that the arm can only take from above must get to its top-down grasps.
   int tried_top = 0;
   int tried_side = 0;
   std::size_t skipped = 0;
@@ -179,7 +177,7 @@ std::optional<ReachPlan> ReachPlanner::plan_grasp(std::size_t arm, std::string_v
     if (family == GraspFamily::Side && g.approach != GraspApproach::Side) continue;
     if (skipped++ < skip) continue;
     int& tried = g.approach == GraspApproach::TopDown ? tried_top : tried_side;
-    if (++tried > kTriesPerFamily) continue;
+    if (++tried > params_.grasp_tries_per_family) continue;
     const Eigen::Isometry3d tcp = obj * g.object_T_tcp;
     const Eigen::Vector3d approach = tcp.linear().col(2);
     auto q_t = solve_ik(arm, base, tcp.translation(), approach, current);

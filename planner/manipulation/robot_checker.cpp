@@ -2,8 +2,8 @@
 
 namespace pabt::planner::manipulation {
 
-RobotChecker::RobotChecker(world::Simulation& sim, PlanningMeter& meter)
-    : sim_(sim), meter_(meter), travel_joints_(sim.joints()) {}
+RobotChecker::RobotChecker(world::Simulation& sim, const DomainParams& params, PlanningMeter& meter)
+    : sim_(sim), params_(params), meter_(meter), travel_joints_(sim.joints()) {}
 
 world::ArmJoints RobotChecker::travel_configuration() const {
   world::ArmJoints q = travel_joints_;
@@ -27,11 +27,10 @@ world::ArmJoints RobotChecker::travel_configuration() const {
 
 std::optional<world::ArmJoints> RobotChecker::turned_clear_of_the_robot(
     std::size_t arm, const world::ArmJoints& q) const {
-  // 0.1 rad steps: the smallest turn that clears keeps the robot as narrow as it can be for
-  // its routes. Away from the robot's centre line first (for a first joint about the
-  // vertical, as on pabt's robots: the side the shoulder sits on), then towards it. The joint
-  // turned is the first that turns (a torso lift before it slides).
-  constexpr double step = 0.1;
+  // Steps of `DomainParams::travel_turn_step`. Away from the robot's centre line first (for a first
+  // joint about the vertical, as on pabt's robots: the side the shoulder sits on), then towards it.
+  // The joint turned is the first that turns (a torso lift before it slides).
+  const double step = params_.travel_turn_step;
   const world::ArmModel& model = sim_.robot().arm(arm);
   std::size_t turning = 0;
   while (turning + 1 < model.dof() && model.joints[turning].type == world::JointType::Prismatic)

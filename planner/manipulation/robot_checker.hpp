@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "planner/manipulation/domain_params.hpp"
 #include "planner/manipulation/planning_meter.hpp"
 #include "world/collision_scene.hpp"
 #include "world/pose.hpp"
@@ -21,7 +22,7 @@ namespace pabt::planner::manipulation {
 /// Checks robot configurations against the world now. Single threaded, like the executive.
 class RobotChecker {
  public:
-  RobotChecker(world::Simulation& sim, PlanningMeter& meter);
+  RobotChecker(world::Simulation& sim, const DomainParams& params, PlanningMeter& meter);
 
   /// While one lives, the arm checks (`arm_config_free`, and so the reach tests of
   /// `ReachPlanner::plan_grasp` and `ReachPlanner::plan_release`) leave movers out: for
@@ -61,12 +62,14 @@ class RobotChecker {
   bool base_pose_free(const world::Pose2& pose, const world::IgnoreSet& ignore);
 
  private:
-  /// `q` with arm `arm` turned on its first joint, by the smallest multiple of 0.1 rad within
+  /// `q` with arm `arm` turned on its first joint, by the smallest multiple of
+  /// `DomainParams::travel_turn_step` within
   /// its limits, until the robot no longer touches itself; nullopt when no turn clears it.
   std::optional<world::ArmJoints> turned_clear_of_the_robot(std::size_t arm,
                                                             const world::ArmJoints& q) const;
 
   world::Simulation& sim_;
+  const DomainParams& params_;
   PlanningMeter& meter_;
   world::ArmJoints travel_joints_;
   int movers_ignored_ = 0;  ///< open `MoversIgnored` scopes

@@ -69,9 +69,8 @@ bool RouteBinder::route_passes_release(const Route& route, std::size_t arm,
   const world::Pose2 at{point.x(), point.y(), 0.0};
   // Nearer than the goal itself is, by a margin that the goal's own approach (its last segment
   // ending there) never makes up: the drive goes past the point, not up to it.
-  constexpr double kPastTheGoal = 0.05;  // metres
   const double to_goal = std::hypot(route.goal.x - at.x, route.goal.y - at.y);
-  const double nearest = std::min(clearance, to_goal - kPastTheGoal);
+  const double nearest = std::min(clearance, to_goal - params_.release_route_past_goal);
   for (std::size_t i = 0; i + 1 < route.path.size(); ++i) {
     if (world::distance_to_segment(at, route.path[i], route.path[i + 1]) < nearest) return true;
   }

@@ -13,14 +13,6 @@
 
 namespace pabt::planner::manipulation {
 
-namespace {
-
-// How near its start or goal a route may touch the place's own bodies: the base's half
-// diagonal (0.35 m for the robots in scenarios/robots) and a margin.
-constexpr double kEndContactRadius = 0.4;
-
-}  // namespace
-
 RouteBook::RouteBook(world::Simulation& sim, const DomainParams& params,
                      const PlaceRegistry& places, RobotChecker& checker, PlanningMeter& meter,
                      QuerySeeds& seeds)
@@ -70,8 +62,10 @@ std::optional<Route> RouteBook::plan_route(const world::Pose2& goal,
   const bool start_touches = touches(start);
   const bool goal_touches = touches(goal);
   const auto at_an_end = [&](const world::Pose2& p) {
-    return (start_touches && std::hypot(p.x - start.x, p.y - start.y) < kEndContactRadius) ||
-           (goal_touches && std::hypot(p.x - goal.x, p.y - goal.y) < kEndContactRadius);
+    return (start_touches &&
+            std::hypot(p.x - start.x, p.y - start.y) < params_.route_end_contact_radius) ||
+           (goal_touches &&
+            std::hypot(p.x - goal.x, p.y - goal.y) < params_.route_end_contact_radius);
   };
   // Around furniture and objects first, then around furniture only; each in the window first.
   struct Attempt {
@@ -110,10 +104,12 @@ std::optional<Route> RouteBook::plan_route(const world::Pose2& goal,
       // grazes an edge between two checks, and the drive would stop against it. Plan again
       // keeping `route_clearance` from everything, except near the ends, where the base may
       // stand close to what it reaches over; keep the first route when that finds none.
-      const BaseValidity clear = with_clearance(valid, params_.route_clearance, kEndContactRadius);
+      const BaseValidity clear =
+          with_clearance(valid, params_.route_clearance, params_.route_end_contact_radius);
       const BaseValidity kept = [&](const world::Pose2& p) {
-        const bool near_end = std::hypot(p.x - start.x, p.y - start.y) < kEndContactRadius ||
-                              std::hypot(p.x - goal.x, p.y - goal.y) < kEndContactRadius;
+        const bool near_end =
+            std::hypot(p.x - start.x, p.y - start.y) < params_.route_end_contact_radius ||
+            std::hypot(p.x - goal.x, p.y - goal.y) < params_.route_end_contact_radius;
         return near_end ? valid(p) : clear(p);
       };
       options.seed = query_seeds_.next();

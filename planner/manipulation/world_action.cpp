@@ -4,11 +4,6 @@
 
 namespace pabt::planner::manipulation {
 
-namespace {
-// How long to let a mover move on before trying the blocked arm motion again.
-constexpr double kMoverRetryPeriod = 0.5;
-}  // namespace
-
 bt::Status WorldAction::on_start() {
   failure_.clear();
   command_ = world::kNoCommand;
@@ -80,7 +75,7 @@ bt::Status WorldAction::wait_for_mover(const std::string& why) {
                 " s for a mover to pass)");
   }
   command_ = world::kNoCommand;
-  retry_at_ = now + kMoverRetryPeriod;
+  retry_at_ = now + ctx_.params().mover_retry_period;
   return bt::Status::Running;
 }
 
