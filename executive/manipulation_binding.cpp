@@ -28,7 +28,7 @@ class BoundManipulation final : public BoundDomain {
 
   planner::Domain& domain() override { return domain_; }
   double time() const override { return sim_.time(); }
-  void advance(double dt) override { sim_.advance(dt); }
+  void advance(double dt) override { ctx_.advance(dt); }
   std::vector<world::Report> drain_reports() override { return sim_.drain_reports(); }
   std::vector<std::string> object_names() const override { return sim_.object_names(); }
   bool object_exists(const std::string& object) const override {

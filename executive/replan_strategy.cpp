@@ -28,7 +28,6 @@ ReplanStrategy::ReplanStrategy(RunSession& run, const ReplanOptions& options)
       planner_(run.domain,
                [&] {
                  planner::SearchOptions so = search_options(run, options);
-                 so.holds = [this](const planner::Literal& l) { return holds(l); };
                  so.extra_cost = [this](const planner::ActionInstance& a) {
                    const auto it = failures_.find(a.name);
                    return it == failures_.end() ? 0.0 : kFailurePenalty * it->second;
@@ -44,24 +43,9 @@ ReplanStrategy::ReplanStrategy(RunSession& run, const ReplanOptions& options)
                         "plans every step itself");
   }
   for (const SafetySpec& sf : run.scenario.safety) {
-    safety_.push_back(
-        {sf.literal, std::make_shared<std::function<bool()>>(run.domain.bind(sf.literal))});
+    safety_.push_back(sf.literal);
   }
   run.tree.set_root(run.tree.create<bt::SequenceWithMemory>("no plan yet"));
-}
-
-bool ReplanStrategy::holds(const planner::Literal& literal) const {
-  for (const Safety& s : safety_) {
-    if (s.literal == literal) return (*s.check)();
-  }
-  return run_.domain.bind(literal)();
-}
-
-std::function<bool()> ReplanStrategy::bind(const planner::Literal& literal) const {
-  for (const Safety& s : safety_) {
-    if (s.literal == literal) return [check = s.check] { return (*check)(); };
-  }
-  return run_.domain.bind(literal);
 }
 
 std::optional<Outcome> ReplanStrategy::before_tick() {
@@ -163,9 +147,9 @@ bool ReplanStrategy::replan(std::optional<Outcome>& outcome) {
   // conditions only; the task is planned for again once they hold.
   std::vector<planner::Literal> goals;
   bool safe = true;
-  for (const Safety& s : safety_) {
-    goals.push_back(s.literal);
-    safe = safe && (*s.check)();
+  for (const planner::Literal& s : safety_) {
+    goals.push_back(s);
+    safe = safe && run_.domain.bind(s)();
   }
   if (safe) {
     for (const planner::Condition& g : run_.current_goals()) {
@@ -227,18 +211,17 @@ bool ReplanStrategy::replan(std::optional<Outcome>& outcome) {
 bt::Node& ReplanStrategy::compile(const planner::SequencePlan& plan, std::size_t number) {
   bt::Tree& tree = run_.tree;
   const std::string name = "plan " + std::to_string(number);
-  auto& steps = planner::build_plan_tree(tree, run_.domain, plan.steps, name,
-                                         [this](const planner::Literal& l) { return bind(l); });
+  auto& steps = planner::build_plan_tree(tree, run_.domain, plan.steps, name);
   steps_.assign(steps.children().begin(), steps.children().end());
   purposes_.clear();
   for (const planner::PlanStep& s : plan.steps)
     purposes_.push_back(s.purpose);
   monitors_.clear();
-  for (const Safety& s : safety_) {
-    if (!(*s.check)()) continue;  // the plan achieves it first: nothing to monitor yet
-    auto& c = tree.adopt(std::make_unique<planner::LiteralCondition>(s.literal, bind(s.literal)),
-                         s.literal.to_string());
-    tree.set_model(c, run_.domain.condition_model(s.literal));
+  for (const planner::Literal& s : safety_) {
+    if (!run_.domain.bind(s)()) continue;  // the plan achieves it first: nothing to monitor yet
+    auto& c = tree.adopt(std::make_unique<planner::LiteralCondition>(s, run_.domain.bind(s)),
+                         s.to_string());
+    tree.set_model(c, run_.domain.condition_model(s));
     monitors_.push_back(&c);
   }
   if (monitors_.empty()) return steps;

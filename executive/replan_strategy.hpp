@@ -29,9 +29,9 @@ namespace pabt::executive {
 /// `Sequence*` of `Sequence*(preconditions…, action)` steps, not reactive between steps; each
 /// step checks its preconditions when it starts. Safety conditions that hold when the plan is
 /// made are monitored on every tick, ahead of the plan, as PA-BT's are: root
-/// `Sequence(safety…, Sequence*(steps…))`. (Their condition nodes share one closure per
-/// literal for the whole run, so that `battery_ok`'s hysteresis is the same for the search and
-/// the tree.)
+/// `Sequence(safety…, Sequence*(steps…))`. (Every literal is evaluated through
+/// `Domain::bind`: the closures are pure, so `battery_ok`'s hysteresis, kept by the domain's
+/// monitor, is the same for the search and the tree.)
 ///
 /// A step's action is done when it succeeds or as soon as its effects hold (an execution
 /// monitor's usual test; `WaitUntilClear` is written to be stopped by its goal).
@@ -72,19 +72,12 @@ class ReplanStrategy final : public Strategy {
   void finish(RunReport& report) override;
 
  private:
-  /// A safety condition, with the one closure its monitors and the search share.
-  struct Safety {
-    planner::Literal literal;
-    std::shared_ptr<std::function<bool()>> check;
-  };
   /// Why the plan in the tree stopped, read from the last tick's statuses.
   struct Break {
     std::string reason;
     std::optional<planner::Literal> purpose;  ///< the goal the failing step served
   };
 
-  bool holds(const planner::Literal& literal) const;
-  std::function<bool()> bind(const planner::Literal& literal) const;
   bool done(bt::Status status);
   Break why_broken(bt::Status status);
   /// Records a broken plan; sets `outcome` when the bounds say the run should end.
@@ -99,7 +92,7 @@ class ReplanStrategy final : public Strategy {
   planner::SequencePlanner planner_;
   std::size_t max_plans_;
   int max_breaks_without_progress_;
-  std::vector<Safety> safety_;
+  std::vector<planner::Literal> safety_;  ///< the scenario's safety conditions
 
   std::vector<bt::Node*> monitors_;  // of the plan in the tree
   std::vector<bt::Node*> steps_;

@@ -30,9 +30,10 @@ struct SearchOptions {
   SearchHeuristic heuristic = SearchHeuristic::Add;
   /// f = g + weight × h. 1 is A*; larger trades plan cost for speed.
   double weight = 1.0;
-  /// How a literal is evaluated in the world now; empty: through `Domain::bind`. (The
-  /// executive routes stateful conditions, such as `battery_ok`'s hysteresis, through the
-  /// closures its condition nodes use, so that the plan and the tree agree.)
+  /// How a literal is evaluated in the world now; empty: through `Domain::bind`. A domain's
+  /// closures are pure reads of its state (a condition with memory, such as `battery_ok`'s
+  /// hysteresis, keeps it in a monitor the domain updates once per tick), so the plan and the
+  /// tree agree without any routing.
   std::function<bool(const Literal&)> holds;
   /// Added to an instance's cost in this search; empty: nothing. (The replanning executive
   /// makes instances that failed before dearer, so that a new plan tries an alternative where

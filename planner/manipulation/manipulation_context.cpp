@@ -8,11 +8,17 @@ ManipulationContext::ManipulationContext(world::Simulation& sim, DomainParams pa
     : sim_(sim),
       params_(params),
       rng_(params.seed),
+      battery_(sim, params_),
       query_seeds_(params.seed),
-      checker_(sim, meter_),
+      checker_(sim, params_, meter_),
       routes_(sim, params_, places_, checker_, meter_, query_seeds_),
       reach_(sim, params_, places_, checker_, meter_, query_seeds_, routes_),
       binder_(sim, params_, places_, checker_, meter_, routes_, reach_, rng_) {}
+
+void ManipulationContext::advance(double dt) {
+  sim_.advance(dt);
+  battery_.update();
+}
 
 std::optional<std::size_t> ManipulationContext::arm_index(std::string_view arm) const {
   return sim_.robot().find_arm(arm);

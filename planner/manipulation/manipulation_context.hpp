@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include "planner/manipulation/battery_monitor.hpp"
 #include "planner/manipulation/domain_params.hpp"
 #include "planner/manipulation/places.hpp"
 #include "planner/manipulation/planning_meter.hpp"
@@ -33,12 +34,17 @@ class ManipulationContext {
  public:
   ManipulationContext(world::Simulation& sim, DomainParams params);
 
+  /// The domain's tick: the world moves by `dt` seconds, then the monitors read it.
+  void advance(double dt);
+
   world::Simulation& sim() { return sim_; }
   const world::Simulation& sim() const { return sim_; }
   const DomainParams& params() const { return params_; }
   std::mt19937_64& rng() { return rng_; }
   PlaceRegistry& places() { return places_; }
   const PlaceRegistry& places() const { return places_; }
+  /// `battery_ok`'s state, updated by `advance`.
+  const BatteryMonitor& battery() const { return battery_; }
   /// The planning-work meter: `PlanningMeter::Scope`s opened on it make queries planning.
   PlanningMeter& meter() { return meter_; }
   MotionStats& stats() { return meter_.stats(); }
@@ -71,6 +77,7 @@ class ManipulationContext {
   DomainParams params_;
   std::mt19937_64 rng_;
   PlaceRegistry places_;
+  BatteryMonitor battery_;
   PlanningMeter meter_;
   QuerySeeds query_seeds_;
   RobotChecker checker_;

@@ -21,15 +21,13 @@ std::function<std::unique_ptr<bt::Action>()> make(Args... args) {
 
 // ---- predicates ---------------------------------------------------------------------------
 
-// Objects on one route that MoveAside offers a way for each (a doorway holds a few at most).
-constexpr std::size_t kMaxBlockersPerRoute = 8;
-
 // `blocks(object, place)`: the object stands on the rest of the route to the place, or the
 // robot holds it (it is on its way aside: a held object blocks nothing, but the MoveAside
 // carrying it must not stop halfway).
 bool blocks_route(ManipulationContext& ctx, const std::string& object, const std::string& place) {
   if (ctx.sim().holding_arm(object)) return true;
-  for (const world::PathBlocker& b : ctx.routes().route_blockers(place, kMaxBlockersPerRoute)) {
+  for (const world::PathBlocker& b :
+       ctx.routes().route_blockers(place, ctx.params().max_blockers_per_route)) {
     if (b.body == object) return true;
   }
   return false;
@@ -93,17 +91,8 @@ void add_predicates(Domain& d, ManipulationContext& ctx) {
         return [&ctx, obj = l.args[0], place = l.args[1]] { return blocks_route(ctx, obj, place); };
       };
     } else if (n == "battery_ok") {
-      // With hysteresis: once the level has dropped below the low threshold, the battery is
-      // ok again only when it is full. Without it the recharge subtree would be dropped the
-      // moment the level crossed the threshold, and the robot would shuttle to the charger.
-      def.bind = [&ctx](const Literal&) {
-        return [&ctx, low = std::make_shared<bool>(false)] {
-          const double level = ctx.sim().battery_level();
-          if (level < ctx.params().battery_low) *low = true;
-          if (*low && level >= ctx.sim().spec().battery.capacity - 1e-6) *low = false;
-          return !*low;
-        };
-      };
+      // With hysteresis, kept by the context's monitor (battery_monitor.hpp).
+      def.bind = [&ctx](const Literal&) { return [&ctx] { return ctx.battery().ok(); }; };
     } else if (n == "arm_ok") {
       def.bind = [&sim](const Literal& l) {
         return [&sim, arm = l.args[0]] { return !sim.arm_broken(arm); };
@@ -312,7 +301,7 @@ ActionTemplate move_aside(ManipulationContext& ctx) {
             std::vector<ActionInstance> out;
             std::size_t k = 0;
             for (const world::PathBlocker& b :
-                 ctx.routes().route_blockers(place, kMaxBlockersPerRoute)) {
+                 ctx.routes().route_blockers(place, ctx.params().max_blockers_per_route)) {
               if (b.category != world::BodyCategory::Object) continue;
               for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
                 const std::string& arm = ctx.sim().robot().arm(a).name;
