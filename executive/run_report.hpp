@@ -52,21 +52,18 @@ struct PlanRecord {
   double cpu_seconds = 0.0;  ///< the whole search, sampling and motion queries included
 };
 
+using planner::operator+=;  // found by argument-dependent lookup for `PlanningCost`
+using planner::operator-;
+
 /// Planning done by one party (planning_ledger.hpp): its CPU time and its geometric queries
 /// (`PlanningWork`), which, unlike CPU time, a run of the same seed repeats exactly.
 struct PlanningCost {
   double cpu_seconds = 0.0;
   planner::manipulation::PlanningWork work;
 
-  PlanningCost& operator+=(const PlanningCost& o) {
-    cpu_seconds += o.cpu_seconds;
-    work += o.work;
-    return *this;
-  }
-  friend PlanningCost operator-(PlanningCost a, const PlanningCost& b) {
-    a.cpu_seconds -= b.cpu_seconds;
-    a.work = a.work - b.work;
-    return a;
+  /// `+=` and `-` field by field (planner/tally.hpp).
+  static constexpr auto fields() {
+    return std::tuple{&PlanningCost::cpu_seconds, &PlanningCost::work};
   }
   bool operator==(const PlanningCost&) const = default;
 };

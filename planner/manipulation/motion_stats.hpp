@@ -6,7 +6,12 @@
 
 #include <cstddef>
 
+#include "planner/tally.hpp"
+
 namespace pabt::planner::manipulation {
+
+using planner::operator+=;  // found by argument-dependent lookup for the tallies here
+using planner::operator-;
 
 /// Geometric queries made while planning: robot configurations checked against the world, and
 /// IK solves. Unlike CPU time they are the same on every run of a seed, so growth and ratios
@@ -15,15 +20,9 @@ struct PlanningWork {
   std::size_t collision_checks = 0;
   std::size_t ik_solves = 0;
 
-  PlanningWork& operator+=(const PlanningWork& o) {
-    collision_checks += o.collision_checks;
-    ik_solves += o.ik_solves;
-    return *this;
-  }
-  friend PlanningWork operator-(PlanningWork a, const PlanningWork& b) {
-    a.collision_checks -= b.collision_checks;
-    a.ik_solves -= b.ik_solves;
-    return a;
+  /// `+=` and `-` field by field (planner/tally.hpp).
+  static constexpr auto fields() {
+    return std::tuple{&PlanningWork::collision_checks, &PlanningWork::ik_solves};
   }
   bool operator==(const PlanningWork&) const = default;
 };
