@@ -22,6 +22,7 @@ pabt_add_unit_tests(pabt_core_tests LAYER core
 pabt_add_unit_tests(pabt_planner_tests LAYER planner
   SOURCES
     back_off_test.cpp
+    battery_monitor_test.cpp
     make_room_test.cpp
     manipulation_domain_test.cpp
     objects_between_hands_test.cpp
