@@ -346,7 +346,8 @@ TEST(GraspFamilies, OnTheWayToAPoseForBothFamiliesOneFamilyIsNotEnough) {
   ASSERT_NE(route, nullptr);
   ASSERT_EQ(route->every_grasp_family_arm, std::optional<std::size_t>{0});
   ASSERT_GT(world::planar_distance(route->goal, sim.base_pose()), Route::kAtGoal);
-  EXPECT_FALSE(ctx.reach().reachable("arm", "bottle")) << "on the way to the goal for both families";
+  EXPECT_FALSE(ctx.reach().reachable("arm", "bottle"))
+      << "on the way to the goal for both families";
 
   const world::CommandId drive = sim.follow_base_path(route->path);
   while (sim.command_status(drive).running())
@@ -393,8 +394,9 @@ TEST(PlaceApproach, TheOffsetArmPutsDownACubeItHoldsTilted) {
   const Eigen::Vector3d shoulder =
       sim.robot().fk("right", travel, sim.base_pose()).link_poses.front().translation();
   const Eigen::Vector2d out = (cube_centre - shoulder).head<2>().normalized();
-  const auto tilted = ctx.reach().solve_ik(1, sim.base_pose(), cube_centre,
-                                   Eigen::Vector3d(out.x(), out.y(), -1.0).normalized(), travel);
+  const auto tilted =
+      ctx.reach().solve_ik(1, sim.base_pose(), cube_centre,
+                           Eigen::Vector3d(out.x(), out.y(), -1.0).normalized(), travel);
   ASSERT_TRUE(tilted.has_value());
   ASSERT_TRUE(run(sim.follow_arm_path("right", {travel, *tilted})));
   while (sim.time() < 4.1)
@@ -667,7 +669,8 @@ TEST(PutDown, DrivesAShortWayWhenNoFreeSpotIsWithinReach) {
   EXPECT_FALSE(sim.held_object("arm").has_value());
   EXPECT_GE(world::planar_distance(sim.base_pose(), {0.0, 0.0, 0.0}), 0.5) << "it drove first";
   const Eigen::Vector3d cube = sim.object_pose("cube").translation();
-  EXPECT_GE(ctx.routes().distance_to_routes(cube.head<2>()), DomainParams{}.put_down_clearance - 0.05);
+  EXPECT_GE(ctx.routes().distance_to_routes(cube.head<2>()),
+            DomainParams{}.put_down_clearance - 0.05);
 }
 
 // A search for a spot to put down tries hundreds of spots, a short drive away too. Where two
@@ -683,7 +686,7 @@ TEST(PutDown, FailsAtOnceWhereTwoSearchesFoundNoSpot) {
     const double c = 0.8 * k;
     ctx.routes().set_route("x" + std::to_string(k), Route{{4, c, 0}, {{-4, c, 0}, {4, c, 0}}});
     ctx.routes().set_route("y" + std::to_string(k),
-                  Route{{c, 4, M_PI / 2}, {{c, -4, M_PI / 2}, {c, 4, M_PI / 2}}});
+                           Route{{c, 4, M_PI / 2}, {{c, -4, M_PI / 2}, {c, 4, M_PI / 2}}});
   }
   sim.step(24);
   bt::Tree tree{[&sim] { return sim.time(); }};
@@ -837,9 +840,10 @@ TEST(ResumedRoute, AJoinThatRunsIntoFurnitureIsRePlanned) {
   ManipulationContext ctx{sim, DomainParams{}};
   const world::Pose2 goal{1.65, -0.4, 0.0};  // the zone's centre ahead, left, within reach
   ctx.routes().set_route("goal_zone", Route{goal,
-                                   {{-2.2, 0.298, 0.0}, {0.639, -0.072, 0.262}, goal},
-                                   *ctx.place_point("goal_zone")});
-  const std::vector<world::Pose2> rest = ctx.routes().remaining_route(*ctx.routes().route("goal_zone"));
+                                            {{-2.2, 0.298, 0.0}, {0.639, -0.072, 0.262}, goal},
+                                            *ctx.place_point("goal_zone")});
+  const std::vector<world::Pose2> rest =
+      ctx.routes().remaining_route(*ctx.routes().route("goal_zone"));
   ASSERT_EQ(rest.size(), 3u) << "the robot stands within reach of the route: it is resumed";
   const auto hit = ctx.routes().furniture_in_the_way(rest, {});
   ASSERT_TRUE(hit.has_value()) << "the join to the route sweeps the doorway's wall";
