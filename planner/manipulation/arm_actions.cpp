@@ -48,7 +48,7 @@ WorldAction::Step plan_release_at(ManipulationContext& ctx, std::size_t arm,
     }
     const auto c = centre();
     if (!c) return StepResult::fail("no free spot to put '" + object + "' down within reach");
-    *plan = ctx.plan_release(arm, *c, ctx.sim().base_pose());
+    *plan = ctx.reach().plan_release(arm, *c, ctx.sim().base_pose());
     return *plan ? StepResult::done()
                  : StepResult::fail("cannot reach the placement of '" + object + "' from here");
   };
@@ -71,9 +71,9 @@ std::vector<WorldAction::Step> PickAction::script() {
     if (const auto holder = ctx_.sim().holding_arm(object_); holder) {
       return StepResult::fail("'" + *holder + "' holds '" + object_ + "'");
     }
-    *plan = ctx_.plan_grasp(arm_, object_, ctx_.sim().base_pose(), family_, skip_);
+    *plan = ctx_.reach().plan_grasp(arm_, object_, ctx_.sim().base_pose(), family_, skip_);
     if (!*plan && skip_ > 0)
-      *plan = ctx_.plan_grasp(arm_, object_, ctx_.sim().base_pose(), family_);
+      *plan = ctx_.reach().plan_grasp(arm_, object_, ctx_.sim().base_pose(), family_);
     return *plan ? StepResult::done()
                  : StepResult::fail("no reachable grasp of '" + object_ + "' from here");
   });
@@ -138,11 +138,11 @@ bool PlaceAction::resample() {
 }
 
 void PickAction::on_attempt_failed() {
-  ctx_.note_failed_reach(ctx_.sim().robot().arm(arm_).name, object_);
+  ctx_.reach().note_failed_reach(ctx_.sim().robot().arm(arm_).name, object_);
 }
 
 void PlaceAction::on_attempt_failed() {
-  ctx_.note_failed_reach(ctx_.sim().robot().arm(arm_).name, placement_);
+  ctx_.reach().note_failed_reach(ctx_.sim().robot().arm(arm_).name, placement_);
 }
 
 bool PlaceAction::samples_decide(const Literal& literal) const {
@@ -165,9 +165,9 @@ std::vector<WorldAction::Step> PlaceAction::script() {
 std::optional<Eigen::Vector3d> PutDownAction::free_spot(const world::Pose2& base) {
   // The floor all around the robot, off its base and clear of its routes: the arm turns, and
   // IK decides what it reaches.
-  constexpr double kReach = 0.85;
+  const double reach = ctx_.params().put_down_reach;
   world::RegionSpec patch{
-      "put-down", {base.x - kReach, base.y - kReach, 0.0}, {base.x + kReach, base.y + kReach, 0.5}};
+      "put-down", {base.x - reach, base.y - reach, 0.0}, {base.x + reach, base.y + reach, 0.5}};
   const world::CollisionScene& scene = ctx_.sim().collision_scene();
   world::IgnoreSet ignore{object_};
   ignore.add(world::BodyCategory::Robot);
@@ -175,13 +175,14 @@ std::optional<Eigen::Vector3d> PutDownAction::free_spot(const world::Pose2& base
   // (route_clearance.hpp): a blocker carried aside must not be in the way again.
   const double clearance = std::max(
       ctx_.params().put_down_clearance,
-      route_clearance(footprint_radius(ctx_.sim().robot(), ctx_.travel_configuration()),
+      route_clearance(footprint_radius(ctx_.sim().robot(), ctx_.checker().travel_configuration()),
                       ctx_.sim().object_spec(object_).shape, ctx_.params().route_reuse_distance));
   const PlacementValidity ok = [&](const world::Shape& shape, const Eigen::Isometry3d& pose) {
     const Eigen::Vector2d at = pose.translation().head<2>();
-    return (at - base.position()).norm() >= 0.4 && ctx_.distance_to_routes(at) >= clearance &&
-           (!also_clear_ || also_clear_(at)) && scene.shape_free(shape, pose, ignore) &&
-           ctx_.plan_release(arm_, pose.translation(), base).has_value();
+    return (at - base.position()).norm() >= 0.4 &&
+           ctx_.routes().distance_to_routes(at) >= clearance && (!also_clear_ || also_clear_(at)) &&
+           scene.shape_free(shape, pose, ignore) &&
+           ctx_.reach().plan_release(arm_, pose.translation(), base).has_value();
   };
   PlacementOptions options;
   options.support_height = 0.0;
@@ -194,31 +195,33 @@ std::optional<Eigen::Vector3d> PutDownAction::free_spot(const world::Pose2& base
 
 std::optional<Route> PutDownAction::detour_to_a_free_spot() {
   // Base poses on rings around the robot, nearest first, each free (arms tucked), with a free
-  // spot from there and a route to it. Few tries: each costs a placement search. The farther
-  // rings are tried only when the near ones offer nothing (a corner of the floor whose near
-  // spots the bound routes all keep clear): a longer drive is better than giving up the
-  // object, which nothing else in the tree can put down.
-  constexpr int kTries = 12;
+  // spot from there and a route to it. Few tries: each costs a placement search. The far ring
+  // is tried only when the near one offers nothing (a corner of the floor whose near spots the
+  // bound routes all keep clear): a longer drive is better than giving up the object, which
+  // nothing else in the tree can put down.
+  const int tries = ctx_.params().put_down_detour_tries;
   struct Ring {
     double min_step, max_step;  // metres
   };
-  constexpr std::array<Ring, 2> kRings{Ring{0.5, 1.5}, Ring{1.5, 4.0}};
+  const std::array<Ring, 2> rings{
+      Ring{ctx_.params().put_down_detour_min_step, ctx_.params().put_down_detour_max_step},
+      Ring{ctx_.params().put_down_detour_max_step, ctx_.params().put_down_detour_far_step}};
   const world::Pose2 here = ctx_.sim().base_pose();
   world::IgnoreSet movers;
   movers.add(world::BodyCategory::Mover);
   // Once, not per try: the robot does not move while it looks, and with a broken arm the
   // travel configuration costs self-collision tests to find.
-  const world::ArmJoints tucked = ctx_.travel_configuration();
+  const world::ArmJoints tucked = ctx_.checker().travel_configuration();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (const Ring& ring : kRings) {
-    for (int i = 0; i < kTries; ++i) {
-      const double step = ring.min_step + (ring.max_step - ring.min_step) * i / (kTries - 1);
+  for (const Ring& ring : rings) {
+    for (int i = 0; i < tries; ++i) {
+      const double step = ring.min_step + (ring.max_step - ring.min_step) * i / (tries - 1);
       const double bearing = 2.0 * M_PI * unit(ctx_.rng());
       const world::Pose2 pose{here.x + step * std::cos(bearing), here.y + step * std::sin(bearing),
                               here.theta};
-      if (!ctx_.robot_free(pose, tucked, movers)) continue;
+      if (!ctx_.checker().robot_free(pose, tucked, movers)) continue;
       if (!free_spot(pose)) continue;
-      if (auto route = ctx_.plan_route(pose, {})) return route;
+      if (auto route = ctx_.routes().plan_route(pose, {})) return route;
     }
   }
   return std::nullopt;
@@ -232,11 +235,12 @@ std::vector<WorldAction::Step> PutDownAction::script() {
     detour->reset();
     const std::string none =
         "no free spot to put '" + object_ + "' down within reach, here or within a 4 m drive";
-    if (ctx_.put_down_refuted_here(object_)) return StepResult::fail(none + " (searched before)");
+    if (ctx_.reach().put_down_refuted_here(object_))
+      return StepResult::fail(none + " (searched before)");
     if (free_spot(ctx_.sim().base_pose())) return StepResult::done();
     *detour = detour_to_a_free_spot();
     if (detour->has_value()) return StepResult::done();
-    ctx_.note_failed_put_down(object_);
+    ctx_.reach().note_failed_put_down(object_);
     return StepResult::fail(none);
   });
   // The drive's route was planned with every arm tucked: tuck them all, not only this one.

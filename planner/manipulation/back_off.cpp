@@ -17,10 +17,6 @@ constexpr std::array<double, 5> kDirections{std::numbers::pi, 0.75 * std::number
                                             -0.75 * std::numbers::pi, 0.5 * std::numbers::pi,
                                             -0.5 * std::numbers::pi};
 
-// The base controller moves base_speed / step_hz per step (2 mm at the defaults) and refuses a
-// step into a body: a move checked more coarsely could graze a corner between two checks.
-constexpr double kSweepResolution = 0.005;  // metres
-
 }  // namespace
 
 std::optional<world::Pose2> back_off_pose(ManipulationContext& ctx, std::size_t arm) {
@@ -28,7 +24,7 @@ std::optional<world::Pose2> back_off_pose(ManipulationContext& ctx, std::size_t 
   const world::CollisionScene& scene = sim.collision_scene();
   const world::Pose2 here = sim.base_pose();
   world::ArmJoints tucked = sim.joints();
-  tucked[arm] = ctx.travel_configuration()[arm];
+  tucked[arm] = ctx.checker().travel_configuration()[arm];
   if (!scene.arm_config_collision(arm, here, tucked)) return std::nullopt;
   // What the robot touches now may be touched while moving away from it, as the base
   // controller allows (world/simulation_control.cpp, new_obstacle).
@@ -52,7 +48,9 @@ std::optional<world::Pose2> back_off_pose(ManipulationContext& ctx, std::size_t 
       }
       if (scene.arm_config_collision(arm, to, tucked)) continue;
       const std::array<world::Pose2, 2> path{here, to};
-      if (scene.first_base_path_blocker(path, sim.joints(), touching, kSweepResolution)) continue;
+      if (scene.first_base_path_blocker(path, sim.joints(), touching,
+                                        ctx.params().route_sweep_resolution))
+        continue;
       return to;
     }
   }

@@ -21,15 +21,13 @@ std::function<std::unique_ptr<bt::Action>()> make(Args... args) {
 
 // ---- predicates ---------------------------------------------------------------------------
 
-// Objects on one route that MoveAside offers a way for each (a doorway holds a few at most).
-constexpr std::size_t kMaxBlockersPerRoute = 8;
-
 // `blocks(object, place)`: the object stands on the rest of the route to the place, or the
 // robot holds it (it is on its way aside: a held object blocks nothing, but the MoveAside
 // carrying it must not stop halfway).
 bool blocks_route(ManipulationContext& ctx, const std::string& object, const std::string& place) {
   if (ctx.sim().holding_arm(object)) return true;
-  for (const world::PathBlocker& b : ctx.route_blockers(place, kMaxBlockersPerRoute)) {
+  for (const world::PathBlocker& b :
+       ctx.routes().route_blockers(place, ctx.params().max_blockers_per_route)) {
     if (b.body == object) return true;
   }
   return false;
@@ -56,7 +54,9 @@ void add_predicates(Domain& d, ManipulationContext& ctx) {
       };
     } else if (n == "reachable") {
       def.bind = [&ctx](const Literal& l) {
-        return [&ctx, arm = l.args[0], place = l.args[1]] { return ctx.reachable(arm, place); };
+        return [&ctx, arm = l.args[0], place = l.args[1]] {
+          return ctx.reach().reachable(arm, place);
+        };
       };
     } else if (n == "robot_at") {
       def.bind = [&ctx](const Literal& l) {
@@ -78,7 +78,7 @@ void add_predicates(Domain& d, ManipulationContext& ctx) {
       };
     } else if (n == "path_clear") {
       def.bind = [&ctx](const Literal& l) {
-        return [&ctx, place = l.args[0]] { return !ctx.route_blocker(place).has_value(); };
+        return [&ctx, place = l.args[0]] { return !ctx.routes().route_blocker(place).has_value(); };
       };
     } else if (n == "room_for") {
       def.bind = [&ctx](const Literal& l) {
@@ -91,17 +91,8 @@ void add_predicates(Domain& d, ManipulationContext& ctx) {
         return [&ctx, obj = l.args[0], place = l.args[1]] { return blocks_route(ctx, obj, place); };
       };
     } else if (n == "battery_ok") {
-      // With hysteresis: once the level has dropped below the low threshold, the battery is
-      // ok again only when it is full. Without it the recharge subtree would be dropped the
-      // moment the level crossed the threshold, and the robot would shuttle to the charger.
-      def.bind = [&ctx](const Literal&) {
-        return [&ctx, low = std::make_shared<bool>(false)] {
-          const double level = ctx.sim().battery_level();
-          if (level < ctx.params().battery_low) *low = true;
-          if (*low && level >= ctx.sim().spec().battery.capacity - 1e-6) *low = false;
-          return !*low;
-        };
-      };
+      // With hysteresis, kept by the context's monitor (battery_monitor.hpp).
+      def.bind = [&ctx](const Literal&) { return [&ctx] { return ctx.battery().ok(); }; };
     } else if (n == "arm_ok") {
       def.bind = [&sim](const Literal& l) {
         return [&sim, arm = l.args[0]] { return !sim.arm_broken(arm); };
@@ -143,8 +134,8 @@ ActionTemplate move_to(ManipulationContext& ctx) {
             std::string why_not;
             const auto a = arm_of(ctx, arm, why_not);
             if (!a) return Instances::none(why_not);
-            if (!ctx.bind_route(*a, place, &why_not)) return Instances::none(why_not);
-            const double cost = 1.0 + route_length(*ctx.route(place));
+            if (!ctx.binder().bind_route(*a, place, &why_not)) return Instances::none(why_not);
+            const double cost = 1.0 + route_length(*ctx.routes().route(place));
             return std::vector{
                 ActionInstance{.name = "MoveTo(" + arm + ", " + place + ")",
                                .template_name = "MoveTo",
@@ -287,7 +278,7 @@ ActionTemplate put_down(ManipulationContext& ctx) {
 // The object or mover that blocks the route to `place` now, or a reason.
 std::optional<world::PathBlocker> blocker_of(ManipulationContext& ctx, const std::string& place,
                                              std::string& why_not) {
-  auto b = ctx.route_blocker(place);
+  auto b = ctx.routes().route_blocker(place);
   if (!b) {
     why_not = "the way to '" + place + "' is clear";
   } else if (b->body.empty()) {
@@ -309,7 +300,8 @@ ActionTemplate move_aside(ManipulationContext& ctx) {
             if (!blocker_of(ctx, place, why_not)) return Instances::none(why_not);
             std::vector<ActionInstance> out;
             std::size_t k = 0;
-            for (const world::PathBlocker& b : ctx.route_blockers(place, kMaxBlockersPerRoute)) {
+            for (const world::PathBlocker& b :
+                 ctx.routes().route_blockers(place, ctx.params().max_blockers_per_route)) {
               if (b.category != world::BodyCategory::Object) continue;
               for (std::size_t a = 0; a < ctx.sim().robot().arms().size(); ++a) {
                 const std::string& arm = ctx.sim().robot().arm(a).name;
@@ -350,7 +342,7 @@ ActionTemplate push_aside(ManipulationContext& ctx) {
                                      "' is not one)");
             }
             // Push across the route: start beside the ball on one side, drive through it.
-            const Route* route = ctx.route(place);
+            const Route* route = ctx.routes().route(place);
             const std::size_t seg = std::min(b->segment, route->path.size() - 2);
             const Eigen::Vector2d along =
                 (route->path[seg + 1].position() - route->path[seg].position()).normalized();
@@ -363,7 +355,7 @@ ActionTemplate push_aside(ManipulationContext& ctx) {
               const world::Pose2 pose{start.x(), start.y(), std::atan2(push_dir.y(), push_dir.x())};
               world::IgnoreSet ignore{b->body};
               ignore.add(world::BodyCategory::Mover);
-              if (!ctx.base_pose_free(pose, ignore)) continue;
+              if (!ctx.checker().base_pose_free(pose, ignore)) continue;
               const std::string name = ctx.places().bind(
                   Place{PlaceKind::BasePose, "", b->body, Eigen::Isometry3d::Identity(), pose},
                   "push(" + b->body + ")", true);

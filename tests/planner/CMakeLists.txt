@@ -23,6 +23,7 @@ pabt_add_unit_tests(pabt_core_tests LAYER core
 pabt_add_unit_tests(pabt_planner_tests LAYER planner
   SOURCES
     back_off_test.cpp
+    battery_monitor_test.cpp
     make_room_test.cpp
     manipulation_domain_test.cpp
     objects_between_hands_test.cpp
@@ -42,4 +43,5 @@ pabt_add_unit_tests(pabt_motion_tests LAYER planner
     ik_solver_test.cpp
     ompl_messages_test.cpp
     placement_sampler_test.cpp
+    release_approach_test.cpp
   LIBS pabt_motion_scene)
