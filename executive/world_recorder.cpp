@@ -8,6 +8,7 @@
 #include "bt/action.hpp"
 #include "bt/dot_export.hpp"
 #include "bt/traversal.hpp"
+#include "executive/pose_json.hpp"
 
 namespace pabt::executive {
 
@@ -15,28 +16,15 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// Rounded to `1 / scale`; `+ 0.0` turns -0 into 0, so a value that rounds to zero prints as 0.
-double rounded(double v, double scale) {
-  return std::round(v * scale) / scale + 0.0;
-}
-double mm(double v) {
-  return rounded(v, 1000.0);
-}
+using pose_json::mm;
+using pose_json::pose7;
+using pose_json::rounded;
 
 Json vec(const Eigen::Vector3d& v) {
   return Json::array({mm(v.x()), mm(v.y()), mm(v.z())});
 }
 Json vec2(const Eigen::Vector2d& v) {
   return Json::array({mm(v.x()), mm(v.y())});
-}
-
-// [x, y, z, qx, qy, qz, qw]: three.js's order for a position and a quaternion.
-Json pose7(const Eigen::Isometry3d& p) {
-  const Eigen::Quaterniond q(p.rotation());
-  const double s = q.w() < 0 ? -1.0 : 1.0;  // one sign per rotation, so equal poses print alike
-  const Eigen::Vector3d t = p.translation();
-  return Json::array({mm(t.x()), mm(t.y()), mm(t.z()), rounded(s * q.x(), 1e4),
-                      rounded(s * q.y(), 1e4), rounded(s * q.z(), 1e4), rounded(s * q.w(), 1e4)});
 }
 
 Json colour(const world::Color& c) {

@@ -17,14 +17,6 @@ bool positive(double v) {
   return std::isfinite(v) && v > 0.0;
 }
 
-Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  t.linear() =
-      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
-  return t;
-}
-
 // A material gives a colour unless it is urdfdom's default black with a texture (the colour
 // was not written; pabt draws no textures).
 std::optional<Color> colour_of(const urdf::Visual& v) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "world/pose.hpp"
+#include "world/urdf_parse.hpp"
 #include "world/world_error.hpp"
 
 namespace pabt::world {
@@ -26,14 +27,6 @@ std::string number_text(double v) {
   std::ostringstream out;
   out << v;
   return out.str();
-}
-
-Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  t.linear() =
-      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
-  return t;
 }
 
 const char* type_name(JointType t) {

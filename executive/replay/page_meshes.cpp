@@ -8,25 +8,16 @@
 
 #include <Eigen/Geometry>
 
+#include "executive/pose_json.hpp"
+
 namespace pabt::executive::replay {
 
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-double rounded(double v, double scale) {
-  return std::round(v * scale) / scale + 0.0;
-}
-
-// [x, y, z, qx, qy, qz, qw] as the scene line writes poses (mm, 1e-4).
-Json pose7(const Eigen::Isometry3d& p) {
-  const Eigen::Quaterniond q(p.rotation());
-  const double s = q.w() < 0 ? -1.0 : 1.0;
-  const Eigen::Vector3d t = p.translation();
-  return Json::array({rounded(t.x(), 1e3), rounded(t.y(), 1e3), rounded(t.z(), 1e3),
-                      rounded(s * q.x(), 1e4), rounded(s * q.y(), 1e4), rounded(s * q.z(), 1e4),
-                      rounded(s * q.w(), 1e4)});
-}
+using pose_json::pose7;
+using pose_json::rounded;
 
 Json shape_json(const world::Shape& s) {
   switch (s.type) {

@@ -11,29 +11,15 @@
 #include <string>
 #include <vector>
 
+#include "tests/world/mobile7_fixture.hpp"
 #include "world/robot_model.hpp"
 
 namespace pabt::world {
 namespace {
 
-const std::filesystem::path kPackage =
-    std::filesystem::path(PABT_SOURCE_DIR) / "scenarios/robots/pabt_mobile7";
-
-RobotOptions mobile7_options(double torso) {
-  ArmGroupSpec arm;
-  arm.name = "arm";
-  arm.base_link = "torso_lift_link";
-  arm.tip_link = "gripper_link";
-  arm.tcp_link = "gripper_grasping_frame";
-  arm.gripper_joints = {"l_gripper_finger_joint"};
-  arm.gripper_open = {0.05};
-  arm.gripper_closed = {0.03};
-  return RobotOptions{{{"pabt_mobile7", kPackage}}, {{"torso_lift_joint", torso}}, {arm}};
-}
-
-RobotModel load_mobile7(double torso = 0.1) {
-  return RobotModel::load(kPackage / "urdf/pabt_mobile7.urdf", mobile7_options(torso));
-}
+using testing::kMobile7Package;
+using testing::load_mobile7;
+using testing::mobile7_options;
 
 TEST(Mobile7Model, TheGroupIsTheSevenArmJointsWithAContinuousWristRoll) {
   const RobotModel robot = load_mobile7();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/world/mobile7_fixture.hpp"
 #include "world/collision_scene.hpp"
 #include "world/convex_envelope.hpp"
 #include "world/robot_model.hpp"
@@ -17,23 +18,7 @@
 namespace pabt::world {
 namespace {
 
-const std::filesystem::path kPackage =
-    std::filesystem::path(PABT_SOURCE_DIR) / "scenarios/robots/pabt_mobile7";
-
-// pabt_mobile7 as tests/scenarios/mobile7 load it: the arm group, the torso held at 0.1 m.
-RobotModel load_mobile7() {
-  ArmGroupSpec arm;
-  arm.name = "arm";
-  arm.base_link = "torso_lift_link";
-  arm.tip_link = "gripper_link";
-  arm.tcp_link = "gripper_grasping_frame";
-  arm.gripper_joints = {"l_gripper_finger_joint"};
-  arm.gripper_open = {0.05};
-  arm.gripper_closed = {0.03};
-  return RobotModel::load(
-      kPackage / "urdf/pabt_mobile7.urdf",
-      RobotOptions{{{"pabt_mobile7", kPackage}}, {{"torso_lift_joint", 0.1}}, {arm}});
-}
+using testing::load_mobile7;
 
 // The scenarios' tucked arm (arm_start in tests/scenarios/mobile7).
 const std::vector<double> kTucked{0.0, -1.1, 0.0, 2.25, 0.0, 1.05, 0.0};
