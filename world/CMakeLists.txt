@@ -7,6 +7,7 @@ add_library(pabt_world
   collision_scene.cpp
   commands.cpp
   convex_envelope.cpp
+  default_tuck.cpp
   event_schedule.cpp
   fault_injector.cpp
   fcl_geometry.cpp

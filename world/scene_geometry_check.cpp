@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "world/collision_scene.hpp"
+#include "world/default_tuck.hpp"
 #include "world/geometry.hpp"
 #include "world/text.hpp"
 
@@ -69,9 +70,10 @@ class GeometryCheck {
 
  private:
   std::optional<SceneProblem> robot_start() const {
-    ArmJoints q = robot_.zero_joints();
-    for (const auto& [arm, values] : spec_.robot.arm_start)
-      if (const auto a = robot_.find_arm(arm)) q[*a] = robot_.clamp(*a, values);
+    // As the simulation starts it (an arm the scenario leaves out starts tucked).
+    const ArmJoints q = start_joints(robot_, spec_.robot.arm_start, [this](const ArmJoints& j) {
+      return scene_.self_collision(j).has_value();
+    });
     // Furniture only: an arm may rest on the floor, and self-contact is the URDF's business.
     const auto hit =
         scene_.robot_config_collision(spec_.robot.start, q, IgnoreSet().add(BodyCategory::Robot));

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "world/default_tuck.hpp"
 #include "world/geometry.hpp"
 #include "world/scene_validation.hpp"
 #include "world/simulation_impl.hpp"
@@ -149,11 +150,9 @@ void Simulation::Impl::add_robot() {
   const std::size_t arms = robot->arms().size();
   base = spec.robot.start;
   base.theta = wrap_angle(base.theta);
-  q = robot->zero_joints();
-  for (const auto& [arm, values] : spec.robot.arm_start) {
-    const std::size_t a = robot->arm_index(arm);
-    q[a] = robot->clamp(a, values);
-  }
+  q = start_joints(*robot, spec.robot.arm_start, [this](const ArmJoints& joints) {
+    return scene.self_collision(joints).has_value();
+  });
   gripper_opening.assign(arms, 1.0);
   finger_opening.assign(arms, 1.0);
   broken.assign(arms, 0);

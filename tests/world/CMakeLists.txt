@@ -2,6 +2,7 @@ pabt_add_unit_tests(pabt_world_tests LAYER world
   SOURCES
     collision_scene_test.cpp
     controllers_test.cpp
+    default_tuck_test.cpp
     determinism_test.cpp
     events_test.cpp
     faults_test.cpp

@@ -285,7 +285,8 @@ TEST(CollisionScene, SweptBasePath_ReturnsTheFirstBlockerAlongIt) {
 // The planner's path_clear asks about the drive with the arms tucked while an arm may still be
 // out; the sweep with given joints must not see the arm where it is now.
 TEST(CollisionScene, SweptBasePath_WithGivenJointsIgnoresWhereTheArmIsNow) {
-  SceneSpec s = robot_scene();  // the arm starts outstretched: the gripper is at x ≈ 0.9
+  SceneSpec s = robot_scene();
+  s.robot.arm_start = {{"arm", {0.0, 0.0, 0.0, 0.0}}};  // outstretched: the gripper at x ≈ 0.9
   ObjectSpec post = cube("post", {0.9, -1.0, 0.5});
   post.shape = Shape::box(0.1, 0.1, 1.0);
   s.objects = {post};

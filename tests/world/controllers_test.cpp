@@ -235,8 +235,15 @@ TEST(ArmController, ACollisionNamesTheObstacle_FurnitureOrAMover) {
   EXPECT_EQ(back.obstacle, "");
 }
 
+// The arm starts outstretched (zero), as the motions below assume.
+SceneSpec outstretched_scene() {
+  SceneSpec s = robot_scene();
+  s.robot.arm_start = {{"arm", {0.0, 0.0, 0.0, 0.0}}};
+  return s;
+}
+
 TEST(ArmController, PitchingOntoTheBaseOrTheFloorFailsWithCollision) {
-  Simulation sim(robot_scene());
+  Simulation sim(outstretched_scene());
   // Swung backwards over the base, then pitched down: the upper arm meets the base's top.
   const CommandStatus st =
       run_command(sim, sim.follow_arm_path("arm", {{2.9, 0.0, 0.0, 0.0}, {2.9, 1.0, 0.0, 0.0}}));
@@ -245,7 +252,7 @@ TEST(ArmController, PitchingOntoTheBaseOrTheFloorFailsWithCollision) {
   EXPECT_NEAR(sim.joint_positions("arm")[1], 0.44, 0.05) << "where the base's edge is";
 
   // Pointing the outstretched arm down hits the floor before the upper arm meets the base.
-  Simulation fresh(robot_scene());
+  Simulation fresh(outstretched_scene());
   const CommandStatus down =
       run_command(fresh, fresh.follow_arm_path("arm", {{0.0, 1.6, 0.0, 0.0}}));
   EXPECT_EQ(down.reason, FailureReason::Collision);
@@ -265,7 +272,7 @@ TEST(ArmController, AnotherArmRestingOnTheFloorDoesNotLetThisOneIntoIt) {
         robot.link(robot.arm(right).joints[0].link).joint_origin.translation();
     on_floor = testing::reach_down(robot, right, {}, {shoulder.x() + 0.35, shoulder.y(), -0.08});
   }
-  s.robot.arm_start = {{"right", on_floor}};
+  s.robot.arm_start = {{"left", {0.0, 0.0, 0.0, 0.0}}, {"right", on_floor}};
   Simulation sim(s);
   ASSERT_EQ(sim.collision_scene().robot_config_collision(sim.base_pose(), sim.joints()),
             kFloorName);
