@@ -8,7 +8,7 @@ description: >
   item_2 from the far side, was shut in behind it, moved it aside and placed it again, and the
   run reached the generator's time limit (230 s) still progressing.
   A route bound over its release point is bound afresh when its drive starts
-  (ManipulationContext::rebind_route_over_release), at most twice.
+  (RouteBinder::rebind_route_over_release), at most twice.
 seed: 1
 
 robot:

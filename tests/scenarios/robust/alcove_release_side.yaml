@@ -8,7 +8,7 @@ description: >
   ran into item_2, which it moved aside and placed again, and the run reached the generator's
   time limit (230 s).
   A release is now bound to a base pose whose route keeps clear of the release point
-  (ManipulationContext::route_passes_release) whenever a few draws offer one.
+  (RouteBinder::route_passes_release) whenever a few draws offer one.
 seed: 1
 
 robot:
