@@ -16,23 +16,9 @@ constexpr int kSamples = 3000;
 constexpr double kFloorClearance = 0.01;  // metres: above the floor, not resting on it
 constexpr std::array<double, 4> kDescentSteps{0.2, 0.1, 0.05, 0.02};  // radians (metres)
 
-// The links `arm`'s joints move: those whose pose changes when every joint of the arm turns.
-std::vector<bool> moved_links(const RobotModel& robot, std::size_t arm, const ArmJoints& q) {
-  std::vector<Eigen::Isometry3d> before, after;
-  robot.fk_all(Pose2{0.0, 0.0, 0.0}, q, before);
-  ArmJoints turned = q;
-  for (std::size_t j = 0; j < turned[arm].size(); ++j)
-    turned[arm][j] += 0.3;
-  robot.fk_all(Pose2{0.0, 0.0, 0.0}, turned, after);
-  std::vector<bool> moved(before.size(), false);
-  for (std::size_t i = 0; i < before.size(); ++i)
-    moved[i] = !before[i].isApprox(after[i], 1e-9);
-  return moved;
-}
-
 // The largest planar distance of the arm's collision geometry from the base's origin, or
 // infinity when a part of it dips below the floor clearance.
-double planar_radius(const RobotModel& robot, const ArmJoints& q, const std::vector<bool>& arm,
+double planar_radius(const RobotModel& robot, const ArmJoints& q, std::size_t arm,
                      std::vector<Eigen::Isometry3d>& links) {
   robot.fk_all(Pose2{0.0, 0.0, 0.0}, q, links);
   double radius = 0.0;
@@ -42,7 +28,8 @@ double planar_radius(const RobotModel& robot, const ArmJoints& q, const std::vec
     below = below || p.z() < kFloorClearance;
   };
   for (std::size_t i = 0; i < robot.links().size() && i < links.size(); ++i) {
-    if (!arm[i]) continue;
+    if (robot.links()[i].arm != static_cast<int>(arm))
+      continue;  // rigid on the base or another arm
     for (const LinkCollision& c : robot.links()[i].collisions) {
       if (c.mesh != nullptr) {
         for (const Eigen::Vector3d& v : c.mesh->hull_vertices)
@@ -67,11 +54,10 @@ std::vector<double> default_tuck(const RobotModel& robot, std::size_t arm, const
                                  const SelfCollides& self_collides) {
   const ArmModel& model = robot.arm(arm);
   std::vector<Eigen::Isometry3d> links;
-  const std::vector<bool> arm_links = moved_links(robot, arm, q);
   ArmJoints trial = q;
   const auto cost = [&](const std::vector<double>& joints) {
     trial[arm] = joints;
-    const double r = planar_radius(robot, trial, arm_links, links);
+    const double r = planar_radius(robot, trial, arm, links);
     if (!std::isfinite(r) || self_collides(trial)) return std::numeric_limits<double>::infinity();
     return r;
   };
